@@ -117,6 +117,7 @@ class Mass:
     kg: float                         # m above keel
     radii_of_gyration: tuple          # (k_xx, k_yy, k_zz) m, about the centre of gravity
     xg: float = 0.0                   # m from midship, x forward
+    includes_tank_liquid: bool = True # the tanks' liquid is in mass, KG and radii (frozen)
 
 
 @dataclass(frozen=True)
@@ -132,6 +133,7 @@ class IrfSettings:
     t_max: float = 200.0               # s
     dt: float = 0.05                   # s, time step of K(t)
     memory: str = "convolution"        # or "state_space"
+    added_mass_inf: str = "ogilvie"    # or "direct" (the omega = inf BEM solve)
 
 
 @dataclass(frozen=True)
@@ -143,6 +145,33 @@ class TankSpec:
     x_range: tuple                     # (x_aft, x_fore) m from midship
     bottom_above_keel: float           # m
     liquid_density: float = 1000.0
+    y_centre: float = 0.0              # m, to port
+
+
+@dataclass(frozen=True)
+class TankModelSettings:
+    model: str = "linear"              # none | rigid | linear | vof
+    damping_ratio: float = 0.05        # of every linear sloshing mode (or from a log decrement)
+    modes: int = 10                    # odd modes per tank plane
+    vof_cells: tuple = (48, 34)        # VOF grid across the breadth x up the height
+
+
+@dataclass(frozen=True)
+class Damping:
+    roll_ratio: float = 0.10           # gamma, fraction of critical (seed 002 eq. 15)
+    roll_linear: float = 0.0           # N m s, added to it
+    roll_quadratic: float = 0.0        # N m s^2
+
+
+@dataclass(frozen=True)
+class Simulation:
+    steps_per_period: int = 60         # the coupling step is min(max_dt, T / steps_per_period)
+    max_dt: float = 0.1                # s
+    ramp_periods: float = 3.0          # smooth start of the wave force
+    fit_periods: int = 5               # periods in each Fourier-analysis window
+    max_duration: float = 1500.0       # s, the longest a regular-wave run may go on to settle
+    wave_amplitude: float = 1.0        # m, default for `hybrid run` / `hybrid rao`
+    memory: str = "convolution"        # or "state_space" (overrides [irf] memory)
 
 
 @dataclass(frozen=True)
@@ -159,6 +188,9 @@ class Case:
     tanks: tuple = ()
     fillings: tuple = ()
     description: str = ""
+    tank_model: TankModelSettings = TankModelSettings()
+    damping: Damping = Damping()
+    simulation: Simulation = Simulation()
 
     @property
     def reference_point(self):
@@ -169,7 +201,8 @@ class Case:
         """Hash of everything that changes the BEM result."""
         import capytaine
 
-        payload = {"hull": asdict(self.hull), "mass": asdict(self.mass), "bem": asdict(self.bem),
+        mass = {k: v for k, v in asdict(self.mass).items() if k != "includes_tank_liquid"}   # not a BEM input
+        payload = {"hull": asdict(self.hull), "mass": mass, "bem": asdict(self.bem),
                    "rho": self.rho, "g": self.g, "depth": repr(self.water_depth),
                    "capytaine": capytaine.__version__, "bem_version": BEM_VERSION}
         if self.hull.kind == "mesh":
@@ -257,7 +290,8 @@ def load_case(path):
     disp = hull.displacement
     default_mass = rho * disp if math.isfinite(disp) else ...
     mass = Mass(m.get("mass", float, default_mass, positive=True), m.get("KG", float, positive=True),
-                tuple(m.get("radii_of_gyration", list, positive=True, length=3)), m.get("xg", float, 0.0))
+                tuple(m.get("radii_of_gyration", list, positive=True, length=3)), m.get("xg", float, 0.0),
+                m.get("includes_tank_liquid", bool, True))
     m.done()
 
     b = root.table("bem")
@@ -269,7 +303,8 @@ def load_case(path):
     corr = i.get("correction", str, "kim", choices=("none", "kim", "fit"))
     irf = IrfSettings(None if corr == "none" else corr, i.get("t_max", float, 200.0, positive=True),
                       i.get("dt", float, 0.05, positive=True),
-                      i.get("memory", str, "convolution", choices=("convolution", "state_space")))
+                      i.get("memory", str, "convolution", choices=("convolution", "state_space")),
+                      i.get("added_mass_inf", str, "ogilvie", choices=("ogilvie", "direct")))
     i.done()
 
     tanks = []
@@ -277,14 +312,46 @@ def load_case(path):
         spec = TankSpec(t.get("name", str), t.get("length", float, positive=True),
                         t.get("breadth", float, positive=True), t.get("height", float, positive=True),
                         tuple(t.get("x_range", list, length=2)), t.get("bottom_above_keel", float, nonneg=True),
-                        t.get("liquid_density", float, 1000.0, positive=True))
+                        t.get("liquid_density", float, 1000.0, positive=True), t.get("y_centre", float, 0.0))
         t.done()
         if abs((spec.x_range[1] - spec.x_range[0]) - spec.length) > 1e-6 * spec.length:
             raise CaseError(f"{path}: [{t.where}] x_range {spec.x_range} does not span the length {spec.length} m")
         tanks.append(spec)
+    tm = root.table("tank_model", None)
+    log_dec = tm.get("log_decrement", float, None, nonneg=True)
+    zeta = tm.get("damping_ratio", float, None, nonneg=True)
+    if log_dec is not None and zeta is not None:
+        raise CaseError(f"{path}: [tank_model] give damping_ratio or log_decrement, not both")
+    if log_dec is not None:
+        # delta = ln(a_k / a_k+1) = 2 pi zeta / sqrt(1 - zeta^2)
+        zeta = log_dec / math.sqrt(4 * math.pi**2 + log_dec**2)
+    zeta = 0.05 if zeta is None else zeta
+    if zeta >= 1:
+        raise CaseError(f"{path}: [tank_model] damping_ratio {zeta} must be < 1 (a fraction of critical)")
+    cells = tm.get("vof_cells", list, [48, 34], length=2, positive=True)
+    tank_model = TankModelSettings(tm.get("model", str, "linear", choices=("none", "rigid", "linear", "vof")),
+                                   zeta, tm.get("modes", int, 10, positive=True), tuple(int(c) for c in cells))
+    tm.done()
+    d = root.table("damping", None)
+    damping = Damping(d.get("roll_ratio", float, 0.10, nonneg=True), d.get("roll_linear", float, 0.0, nonneg=True),
+                      d.get("roll_quadratic", float, 0.0, nonneg=True))
+    d.done()
+    if damping.roll_ratio >= 1:
+        raise CaseError(f"{path}: [damping] roll_ratio {damping.roll_ratio} must be < 1 (a fraction of critical)")
+    sm = root.table("simulation", None)
+    sim = Simulation(sm.get("steps_per_period", int, 60, positive=True), sm.get("max_dt", float, 0.1, positive=True),
+                     sm.get("ramp_periods", float, 3.0, nonneg=True), sm.get("fit_periods", int, 5, positive=True),
+                     sm.get("max_duration", float, 1500.0, positive=True),
+                     sm.get("wave_amplitude", float, 1.0, positive=True),
+                     sm.get("memory", str, irf.memory, choices=("convolution", "state_space")))
+    sm.done()
+    if sim.steps_per_period < 10:
+        raise CaseError(f"{path}: [simulation] steps_per_period {sim.steps_per_period} is too few for a "
+                        "second-order integrator to give 1 % RAOs; use 30 or more")
     fillings = tuple(root.get("fillings", list, []))
     for f in fillings:
         if not 0 < f < 1:
             raise CaseError(f"{path}: fillings: {f} is outside (0, 1); give fractions of the tank height, e.g. 0.18")
     root.done()
-    return Case(name, path, rho, g, depth, hull, mass, bem, irf, tuple(tanks), fillings, description)
+    return Case(name, path, rho, g, depth, hull, mass, bem, irf, tuple(tanks), fillings, description,
+                tank_model, damping, sim)

@@ -5,6 +5,10 @@ import argparse
 import sys
 from pathlib import Path
 
+import numpy as np
+
+from irf import DOFS
+
 from .case import CaseError, load_case
 
 
@@ -39,7 +43,8 @@ def cmd_irf(args):
     db, _, _ = bem_database(case, progress=not args.quiet)
     correction = case.irf.correction if args.correction is None else (
         None if args.correction == "none" else args.correction)
-    model = build_radiation_model(db, correction=correction, t_max=case.irf.t_max, dt=case.irf.dt)
+    model = build_radiation_model(db, correction=correction, t_max=case.irf.t_max, dt=case.irf.dt,
+                                  added_mass_inf=case.irf.added_mass_inf)
     for line in summary_lines(db, model):
         print(line)
     out = _out_dir(case, args.out)
@@ -76,6 +81,131 @@ def cmd_tank(args):
     return 0
 
 
+def _omega_grid(text):
+    try:
+        start, stop, n = text.split(":")
+        start, stop, n = float(start), float(stop), int(n)
+    except ValueError:
+        raise CaseError(f"--omega {text!r}: give START:STOP:N in rad/s, e.g. 0.3:1.2:19") from None
+    if not (0 < start < stop) or n < 2:
+        raise CaseError(f"--omega {text!r}: need 0 < START < STOP and N >= 2")
+    return np.linspace(start, stop, n)
+
+
+def _setup(args, case):
+    from .rao import Setup
+
+    try:
+        return Setup.build(case, args.fill, args.tank, damping_ratio=getattr(args, "tank_damping", None),
+                           gamma=getattr(args, "gamma", None))
+    except ValueError as e:
+        raise CaseError(str(e)) from None
+
+
+def cmd_run(args):
+    from .plots import plot_run
+    from .rao import run_regular
+
+    case = load_case(args.case)
+    setup = _setup(args, case)
+    out = Path(args.out) if args.out else (_out_dir(case, None) / f"run_{setup.model}_w{args.omega:.4f}.h5")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fill = "" if setup.fill is None else f", fill {100 * setup.fill:.0f} %"
+    print(f"{case.name}: omega {args.omega:g} rad/s, heading {args.heading:g} deg, tanks {setup.model}{fill}, "
+          f"dt {setup.time_step(args.omega):.4g} s")
+    from tqdm import tqdm
+
+    bar = tqdm(desc="steps", unit="step", disable=args.quiet)
+    try:
+        res = run_regular(setup, args.omega, amplitude=args.amplitude, heading_deg=args.heading, path=out,
+                          progress=bar.update)
+    except Exception as e:
+        bar.close()
+        print(f"error: {e}; the steps done so far are in {out}", file=sys.stderr)
+        return 3
+    bar.close()
+    for i, d in enumerate(DOFS):
+        amp = abs(res.rao[i]) * (np.degrees(1.0) if i >= 3 else 1.0)
+        unit = "deg/m" if i >= 3 else "m/m"
+        print(f"  {d:5s} {amp:10.4g} {unit:5s} phase {np.degrees(np.angle(res.rao[i])):7.1f} deg")
+    print(f"settled: {res.settled} (window-to-window change {100 * res.change:.3f} %), {res.duration:.0f} s "
+          f"simulated in {res.wall_time:.1f} s")
+    if args.plot:
+        print(plot_run(out.with_suffix(".png"), res.history, f"{case.name}, omega {args.omega:g} rad/s"))
+    print(out)
+    return 0
+
+
+def cmd_rao(args):
+    from .plots import plot_raos
+    from .rao import frequency_domain, peaks_and_troughs, rao_table, sweep_time_domain, write_csv
+
+    case = load_case(args.case)
+    setup = _setup(args, case)
+    omegas = _omega_grid(args.omega)
+    tag = f"{args.domain}_{setup.model}" + ("" if setup.fill is None else f"_fill{100 * setup.fill:.0f}")
+    out = Path(args.out) if args.out else _out_dir(case, None) / f"rao_{tag}"
+    out.mkdir(parents=True, exist_ok=True)
+    if args.domain == "freq":
+        rao = frequency_domain(setup, omegas, args.heading)
+    else:
+        res = sweep_time_domain(case, omegas, out=out, fill=setup.fill, model=setup.model,
+                                damping_ratio=args.tank_damping, gamma=args.gamma, heading_deg=args.heading,
+                                amplitude=args.amplitude, jobs=args.jobs, progress=not args.quiet)
+        rao = np.array([r.rao for r in res])
+        unsettled = [f"{r.omega:.3g}" for r in res if not r.settled]
+        if unsettled:
+            print(f"warning: not settled within max_duration at omega = {', '.join(unsettled)} rad/s", file=sys.stderr)
+    header, rows = rao_table(omegas, rao)
+    write_csv(out / "rao.csv", header, rows)
+    marks = {}
+    if setup.model in ("linear", "vof"):
+        from .tanks import build_tanks
+
+        i_plane = 0 if args.heading % 180 else 1
+        for tk in build_tanks(case, setup.fill, "linear"):
+            w0 = round(tk.natural_frequencies[i_plane], 3)
+            marks.setdefault(w0, []).append(tk.geometry.spec.name)
+    marks = [(w0, f"tanks {', '.join(n)}: {w0:.3f}") for w0, n in marks.items()]
+    png = plot_raos(out / "rao.png", {f"{args.domain} ({setup.model})": (omegas, rao)}, args.heading,
+                    marks, f"{case.name}: {tag}")
+    i = 3 if args.heading % 180 else 4
+    amp = np.degrees(np.abs(rao[:, i]))
+    k = int(np.argmax(amp))
+    print(f"{DOFS[i]} RAO maximum {amp[k]:.3f} deg/m at {omegas[k]:.3f} rad/s")
+    peaks, troughs = peaks_and_troughs(omegas, amp)
+    for label, items in (("peaks", peaks), ("troughs", troughs)):
+        print(f"{DOFS[i]} {label}: " + ("; ".join(f"{v:.3f} deg/m at {w:.3f} rad/s" for w, v in items) or "none inside the range"))
+    print(png)
+    print(out / "rao.csv")
+    return 0
+
+
+def cmd_tanks(args):
+    from .tanks import TankGeometry
+    from .tanks.linear import LinearTank
+
+    case = load_case(args.case)
+    if not case.tanks:
+        raise CaseError(f"{args.case}: the case has no [[tanks]]")
+    fills = args.fill or list(case.fillings)
+    if not fills:
+        raise CaseError(f"{args.case}: no fillings; give --fill F")
+    names = [t.name for t in case.tanks]
+    print("natural frequencies of the first sloshing modes, rad/s (linear theory, w^2 = g k tanh k h, k = pi / l)")
+    print(f"{'filling':>8s} {'transverse':>11s} " + " ".join(f"{'long. ' + n:>13s}" for n in names)
+          + f" {'GM loss (m)':>12s}")
+    for f in fills:
+        tanks = [LinearTank(TankGeometry(s, f, case.hull.draught, tuple(case.reference_point)), g=case.g)
+                 for s in case.tanks]
+        trans = {round(tk.natural_frequencies[0], 4) for tk in tanks}
+        loss = sum(s.liquid_density * s.length * s.breadth**3 / 12 for s in case.tanks) / (
+            case.rho * case.hull.displacement)
+        print(f"{100 * f:7.0f}% {'/'.join(f'{w:.3f}' for w in sorted(trans)):>11s} "
+              + " ".join(f"{tk.natural_frequencies[1]:13.3f}" for tk in tanks) + f" {loss:12.2f}")
+    return 0
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="hybrid", description=(
         "Ship motions in waves coupled with tank sloshing: BEM coefficients, retardation functions, "
@@ -99,6 +229,35 @@ def build_parser():
     k.add_argument("--plot", action="store_true", help="PNG of elevations, loads and snapshots")
     k.add_argument("--quiet", action="store_true")
     k.set_defaults(func=cmd_tank)
+
+    def tank_options(q, damping=True):
+        q.add_argument("--fill", type=float, help="filling, a fraction of the tank height (default: the case's first)")
+        q.add_argument("--tank", choices=("none", "rigid", "linear", "vof"), help="tank model (default: the case's)")
+        q.add_argument("--heading", type=float, default=90.0, help="deg, direction waves travel to: 90 beam, 180 head")
+        q.add_argument("--amplitude", type=float, help="wave amplitude, m (default: the case's)")
+        q.add_argument("--gamma", type=float, help="roll damping ratio (fraction of critical)")
+        if damping:
+            q.add_argument("--tank-damping", type=float, help="damping ratio of the linear sloshing modes")
+        q.add_argument("--out", help="output path")
+        q.add_argument("--quiet", action="store_true")
+
+    u = sub.add_parser("run", help="one regular-wave run of the ship with its tanks (HDF5)")
+    u.add_argument("case")
+    u.add_argument("--omega", type=float, required=True, help="wave frequency, rad/s")
+    u.add_argument("--plot", action="store_true", help="PNG of the time histories")
+    tank_options(u)
+    u.set_defaults(func=cmd_run)
+    a = sub.add_parser("rao", help="RAOs in the time domain (one run per frequency) or the frequency domain")
+    a.add_argument("case")
+    a.add_argument("--domain", choices=("time", "freq"), default="freq")
+    a.add_argument("--omega", default="0.3:1.2:19", help="START:STOP:N in rad/s (default 0.3:1.2:19)")
+    a.add_argument("--jobs", type=int, default=1, help="parallel processes for the time domain")
+    tank_options(a)
+    a.set_defaults(func=cmd_rao)
+    n = sub.add_parser("tanks", help="natural frequencies of the tanks (seed 002 Table I) and the free-surface GM loss")
+    n.add_argument("case")
+    n.add_argument("--fill", type=float, action="append", help="filling (repeatable; default the case's)")
+    n.set_defaults(func=cmd_tanks)
     return p
 
 

@@ -53,3 +53,51 @@ def plot_radiation(path, db, model, entries=((3, 3), (1, 1), (2, 2), (1, 3))):
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def plot_raos(path, curves, heading_deg, marks=(), title=""):
+    """RAO amplitudes (m/m, deg/m) of the DOFs the heading excites. curves: {label: (omega, rao (n, 6))};
+    marks: frequencies to mark (tank natural frequencies), as (omega, label)."""
+    dofs = (1, 2, 3) if abs(((heading_deg - 90) + 180) % 360 - 180) < 45 or abs(((heading_deg + 90) + 180) % 360 - 180) < 45 \
+        else (0, 2, 4)
+    fig, axes = plt.subplots(1, len(dofs), figsize=(4.2 * len(dofs), 3.6))
+    for ax, i in zip(axes, dofs):
+        scale, unit = (180.0 / np.pi, "deg/m") if i >= 3 else (1.0, "m/m")
+        for label, (w, r) in curves.items():
+            style = "o-" if len(w) < 25 else "-"
+            ax.plot(w, scale * np.abs(np.asarray(r)[:, i]), style, ms=3, label=label)
+        for w0, lab in marks:
+            ax.axvline(w0, color="0.6", lw=0.8, ls="--")
+            ax.text(w0, ax.get_ylim()[1] * 0.95, lab, rotation=90, fontsize=7, va="top", ha="right", color="0.4")
+        _finish(ax, f"{DOFS[i]} RAO ({unit})", "omega (rad/s)", legend=(i == dofs[0]))
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def plot_run(path, h, title=""):
+    """Time histories of one coupled run: wave, sway, heave, roll, and the tanks' excess roll moment."""
+    t = h["t"]
+    fig, axes = plt.subplots(4, 1, figsize=(8, 8), sharex=True)
+    axes[0].plot(t, h["eta"], lw=0.8)
+    axes[0].set_ylabel("wave (m)")
+    axes[1].plot(t, h["x"][:, 1], lw=0.8, label="sway")
+    axes[1].plot(t, h["x"][:, 2], lw=0.8, label="heave")
+    axes[1].set_ylabel("m")
+    axes[1].legend(fontsize=8)
+    axes[2].plot(t, np.degrees(h["x"][:, 3]), lw=0.8)
+    axes[2].set_ylabel("roll (deg)")
+    loads = h["tank_load"]
+    for k in range(loads.shape[1]):
+        axes[3].plot(t, loads[:, k, 3], lw=0.8, label=f"tank {k}")
+    axes[3].set_ylabel("tank roll moment (N m)")
+    axes[3].set_xlabel("t (s)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -42,17 +42,27 @@ class RadiationModel:
         raise ValueError(f"memory must be 'convolution' or 'state_space', got {kind!r}")
 
 
-def build_radiation_model(db: HydroDatabase, *, correction="kim", t_max=200.0, dt=0.05, fit_state=True):
+def build_radiation_model(db: HydroDatabase, *, correction="kim", t_max=200.0, dt=0.05, fit_state=True,
+                          compare=True, added_mass_inf="ogilvie"):
+    """compare=False builds only the chosen correction's kernel (what a simulation needs).
+
+    added_mass_inf: "ogilvie" (default) uses Ogilvie's estimate with the chosen kernel, the A(inf)
+    that makes A(inf) + int K(t) sin(w t) dt / w reproduce the BEM A(w) best, so that the time
+    domain and the frequency domain solve the same equation; "direct" the omega = inf BEM solve
+    (on the FPSO the two differ by 0.9 % in A33, which moved the heave resonance of the time domain
+    enough to put its RAO 1.5 % of the peak off the frequency domain's)."""
+    if added_mass_inf not in ("ogilvie", "direct"):
+        raise ValueError(f"added_mass_inf must be 'ogilvie' or 'direct', got {added_mass_inf!r}")
     t = np.arange(0.0, t_max + 0.5 * dt, dt)
     w, a, b = db.omega, db.added_mass, db.radiation_damping
     kernels, tails, ogilvie = {}, {}, {}
-    for corr in (None, "kim", "fit"):
+    for corr in ((None, "kim", "fit") if compare else (correction,)):
         name = "none" if corr is None else corr
         kernels[name], tails[name] = retardation_function(w, b, t, corr, return_info=True)
         ogilvie[name] = infinite_frequency_added_mass(w, a, b, t=t, kernel=kernels[name],
                                                      direct=db.added_mass_inf)
     chosen = "none" if correction is None else correction
-    if db.added_mass_inf is not None:
+    if added_mass_inf == "direct" and db.added_mass_inf is not None:
         a_inf, source = db.added_mass_inf, "direct omega = inf BEM solve"
     else:
         a_inf, source = ogilvie[chosen].value, f"Ogilvie's relation ({chosen} kernel)"
@@ -134,6 +144,8 @@ def save_radiation_model(path, db: HydroDatabase, model: RadiationModel):
             put(f"kernel_{name}", k, "kg/s^2 | kg m/s^2 | kg m^2/s^2 (trans-trans | trans-rot | rot-rot)")
         put("kernel", model.kernel, "as kernel_*; the chosen correction")
         put("added_mass_inf", model.added_mass_inf, "kg | kg m | kg m^2")
+        if db.added_mass_inf is not None:
+            put("added_mass_inf_direct", db.added_mass_inf, "kg | kg m | kg m^2")
         put("omega", db.omega, "rad/s")
         put("added_mass_rebuilt", model.roundtrip.added_mass, "kg | kg m | kg m^2")
         put("radiation_damping_rebuilt", model.roundtrip.radiation_damping, "kg/s | kg m/s | kg m^2/s")

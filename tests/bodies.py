@@ -27,3 +27,20 @@ def small_barge_dataset(panel_size=1.2):
                          for b in (np.pi / 2, np.pi)]
     results = solver.solve_all(problems, progress_bar=False, _check_wavelength=False)
     return cpt.assemble_dataset(results), body
+
+
+def coarse_fpso_case(folder):
+    """cases/fpso.toml on 8 m panels and 0.05-1.2 rad/s (about 10 s of BEM): the FPSO's physics
+    for tests of the time-domain machinery, not its production coefficients."""
+    from pathlib import Path
+
+    from hybrid.case import load_case
+
+    text = (Path(__file__).parents[1] / "cases" / "fpso.toml").read_text()
+    for old, new in (("panel_size = 3.4", "panel_size = 8.0"), ("stop = 1.8 ", "stop = 1.2 "),
+                     ("n = 36", "n = 24"), ('name = "fpso"', 'name = "fpso_coarse"')):
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    path = Path(folder) / "fpso_coarse.toml"
+    path.write_text(text)
+    return load_case(path)

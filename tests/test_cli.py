@@ -89,7 +89,8 @@ def test_irf_outputs_and_ogilvie_against_direct(barge_run, capsys):
         est = h["ogilvie_kim/value"][()]
         spread_kim = h["ogilvie_kim/spread"][()]
         spread_plain = h["ogilvie_none/spread"][()]
-        direct = h["added_mass_inf"][()]
+        direct = h["added_mass_inf_direct"][()]
+        assert np.array_equal(h["added_mass_inf"][()], est)        # the time domain uses Ogilvie's
     db = HydroDatabase.load(d / "barge.bem.h5")
     # sway's B is still 22 % of its peak at the cut-off: there the truncation matters
     for i in (1, 2, 3):

@@ -11,7 +11,34 @@ eta = sum a_n cos(k_n xi), k_n = n pi / L, w_n^2 = g k_n tanh(k_n h), and
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+from functools import lru_cache
+
 import numpy as np
+
+
+@dataclass(frozen=True)
+class OddModes:
+    """The antisymmetric sloshing modes of a rectangle L x h that sway and roll excite.
+
+    k_n = n pi / L for odd n, w_n^2 = g k_n tanh(k_n h); x_n = -4 / (L k_n^2) is the projection
+    of the abscissa x on cos(k_n xi) (xi = x + L/2), so (L/2) x_n = int x cos(k_n xi) dx; psi_n the
+    projection of the Stokes-Joukowski potential for rotation about the point (0, y_C) at the
+    surface. The ship's linear tank model (hybrid.tanks.linear) is built on these too."""
+    n: np.ndarray
+    k: np.ndarray
+    omega2: np.ndarray
+    x: np.ndarray
+    psi: np.ndarray
+
+
+def odd_modes(breadth, depth, centre_height=0.0, *, g=9.81, modes=60):
+    L, h = breadth, depth
+    n = np.arange(1, 2 * modes, 2)
+    k = n * np.pi / L
+    xn = -4.0 / (L * k**2)
+    psin = xn * (-(h - centre_height) + (2.0 / k) * np.tanh(0.5 * k * h))
+    return OddModes(n, k, g * k * np.tanh(k * h), xn, psin)
 
 
 def sway_response(breadth, depth, amplitude, omega, *, rho=1000.0, g=9.81, modes=60, rigid_mass=None):
@@ -20,10 +47,8 @@ def sway_response(breadth, depth, amplitude, omega, *, rho=1000.0, g=9.81, modes
     force of the fluid on the tank along x (N/m). rigid_mass: the fluid mass per metre
     (default rho L h). Returns {"eta_left": Z, "force": Z}."""
     L, h = breadth, depth
-    n = np.arange(1, 2 * modes, 2)
-    k = n * np.pi / L
-    wn2 = g * k * np.tanh(k * h)
-    xn = -4.0 / (L * k**2)
+    md = odd_modes(L, h, g=g, modes=modes)
+    k, wn2, xn = md.k, md.omega2, md.x
     # x_T = A sin(wt) = Re(-i A e^{iwt}); x_T'' = Re(i A w^2 e^{iwt})
     xdd = 1j * amplitude * omega**2
     a = -(wn2 / g) * xn * xdd / (wn2 - omega**2)
@@ -47,22 +72,19 @@ def roll_response(breadth, depth, amplitude, omega, centre_height, *, g=9.81, mo
 
     at omega -> 0 the surface stays level in space (eta = -phi x in the tank).
     """
-    L, h = breadth, depth
-    n = np.arange(1, 2 * modes, 2)
-    k = n * np.pi / L
-    wn2 = g * k * np.tanh(k * h)
-    xn = -4.0 / (L * k**2)
-    psin = xn * (-(h - centre_height) + (2.0 / k) * np.tanh(0.5 * k * h))
+    md = odd_modes(breadth, depth, centre_height, g=g, modes=modes)
+    wn2, xn, psin = md.omega2, md.x, md.psi
     phi = -1j * amplitude                   # amplitude sin(wt) = Re(-i A e^{iwt})
     a = -(wn2 / g) * (g * xn - omega**2 * psin) * phi / (wn2 - omega**2)
     return {"eta_left": complex(np.sum(a)), "modes": a}
 
 
-def _stokes_joukowski_inertia(L, h, yc, modes=400, points=4001):
-    """int |grad Psi|^2 dA over the liquid = boundary integral of Psi dPsi/dn (m^4)."""
-    n = np.arange(1, 2 * modes, 2)
-    k = n * np.pi / L
-    xn = -4.0 / (L * k**2)
+@lru_cache(maxsize=256)
+def stokes_joukowski_inertia(L, h, yc, modes=400, points=4001):
+    """int |grad Psi|^2 dA over the liquid = boundary integral of Psi dPsi/dn (m^4): the moment of
+    inertia per unit density of the liquid rotating about (0, y_C) under a rigid lid."""
+    md = odd_modes(L, h, yc, modes=modes)
+    k, xn = md.k, md.x
 
     def psi(x, y):
         # Psi = -x (y - y_C) + sum (2 x_n / k_n) cos(k_n xi) (cosh k_n y - cosh k_n (h - y)) / sinh k_n h,
@@ -98,13 +120,11 @@ def roll_moment(breadth, depth, height, amplitude, omega, centre_height, *, rho=
     (whose static part is the free-surface term rho g (L^3/12) phi). The gas counts in the
     weight only."""
     L, h, yc = breadth, depth, centre_height
-    n = np.arange(1, 2 * modes, 2)
-    k = n * np.pi / L
-    xn = -4.0 / (L * k**2)
-    psin = xn * (-(h - yc) + (2.0 / k) * np.tanh(0.5 * k * h))
+    md = odd_modes(L, h, yc, g=g, modes=modes)
+    xn, psin = md.x, md.psi
     a = roll_response(breadth, depth, amplitude, omega, centre_height, g=g, modes=modes)["modes"]
     phi = -1j * amplitude
-    inertia = _stokes_joukowski_inertia(L, h, yc)
+    inertia = stokes_joukowski_inertia(L, h, yc)
     dyn = -rho * (-(omega**2) * inertia * phi + (L / 2) * np.sum(psin * (-(omega**2)) * a))
     first = (rho * (-phi * L * h * (h / 2 - yc)) + rho_gas * (-phi * L * ((height**2 - h**2) / 2 - yc * (height - h)))
              + (rho - rho_gas) * (L / 2) * np.sum(a * xn))

@@ -1,0 +1,252 @@
+"""RAOs: time domain (one regular-wave run per frequency, Fourier analysis) and frequency domain.
+
+Time domain: a least-squares fit of c0 + c1 t + Re(X exp(i w t)) to each DOF over the last whole
+periods (c1 takes the slow drift of the unrestrained surge, sway and yaw). The run goes on, a
+few periods at a time, until the fit over the last window and over the window before agree
+within 1 % for every DOF that responds, or the case's max_duration is reached (then reported).
+"""
+from __future__ import annotations
+
+import json
+import math
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from irf import DOFS
+
+from . import frequency
+from .case import Case
+from .radiation import build_radiation_model
+from .ship import Ship
+from .simulate import CoupledRun, RunRecorder
+from .tanks import build_tanks, ship_for_model
+from .waves import RegularWave
+
+ROTATIONS = (3, 4, 5)
+
+
+def harmonic_fit(t, y, omega):
+    """Complex amplitude X (exp(+i w t)) of y over t, with a constant and a linear trend removed.
+    y may be (n,) or (n, k)."""
+    t = np.asarray(t, float)
+    tc = t - t.mean()
+    basis = np.stack([np.ones_like(t), tc, np.cos(omega * t), np.sin(omega * t)], axis=1)
+    coef, *_ = np.linalg.lstsq(basis, np.asarray(y, float), rcond=None)
+    return coef[2] - 1j * coef[3]
+
+
+def window_fits(t, x, omega, periods):
+    """X over the last `periods` periods and over the `periods` before them."""
+    T = 2 * math.pi / omega
+    end = t[-1]
+    last = t >= end - periods * T - 1e-9
+    prev = (t >= end - 2 * periods * T - 1e-9) & (t < end - periods * T - 1e-9)
+    return harmonic_fit(t[last], x[last], omega), harmonic_fit(t[prev], x[prev], omega)
+
+
+def responding(X, tol=0.01):
+    """DOFs whose amplitude is above tol of the largest of their kind (translations, rotations)."""
+    a = np.abs(X)
+    out = np.zeros(6, bool)
+    for group in ((0, 1, 2), ROTATIONS):
+        g = list(group)
+        out[g] = a[g] > tol * max(a[g].max(), 1e-300)
+    return out
+
+
+@dataclass
+class Setup:
+    """What every run of one sweep shares: the ship for the tank model, and how to make tanks."""
+    case: Case
+    ship: Ship
+    fill: float | None
+    model: str
+    damping_ratio: float | None = None
+    vof_cells: tuple | None = None
+    notes: dict = field(default_factory=dict)
+
+    @classmethod
+    def build(cls, case: Case, fill=None, model=None, *, damping_ratio=None, gamma=None, vof_cells=None, db=None):
+        from .bem import bem_database
+
+        model = model or case.tank_model.model
+        if model != "none" and not case.tanks:
+            model = "none"
+        if case.tanks:
+            if fill is None:
+                if not case.fillings:
+                    raise ValueError("the case has tanks but no fillings: give --fill F (fraction of the tank height)")
+                fill = case.fillings[0]
+            if not 0 < fill < 1:
+                raise ValueError(f"fill {fill} is outside (0, 1); give a fraction of the tank height, e.g. 0.18")
+        if db is None:
+            db, _, _ = bem_database(case, progress=False)
+        rad = build_radiation_model(db, correction=case.irf.correction, t_max=case.irf.t_max, dt=case.irf.dt,
+                                    fit_state=False, compare=False, added_mass_inf=case.irf.added_mass_inf)
+        d = case.damping
+        ship = Ship.from_database(db, rad, roll_damping_ratio=d.roll_ratio if gamma is None else gamma,
+                                  roll_linear_damping=d.roll_linear, roll_quadratic_damping=d.roll_quadratic)
+        ship = ship_for_model(ship, case, fill, model)
+        return cls(case, ship, fill, model, damping_ratio, vof_cells)
+
+    def tanks(self):
+        return build_tanks(self.case, self.fill, self.model, damping_ratio=self.damping_ratio, cells=self.vof_cells)
+
+    def time_step(self, omega):
+        sim = self.case.simulation
+        return min(sim.max_dt, 2 * math.pi / omega / sim.steps_per_period)
+
+
+@dataclass
+class RegularResult:
+    omega: float
+    amplitude: float
+    heading_deg: float
+    rao: np.ndarray                  # (6,) complex, per metre of wave amplitude (rad/m for rotations)
+    settled: bool
+    change: float                    # largest window-to-window change of a responding DOF
+    duration: float
+    wall_time: float
+    history: dict | None = None
+
+    def to_json(self):
+        return {"omega_rad_s": self.omega, "amplitude_m": self.amplitude, "heading_deg": self.heading_deg,
+                "rao_real": self.rao.real.tolist(), "rao_imag": self.rao.imag.tolist(), "settled": self.settled,
+                "window_change": self.change, "duration_s": self.duration, "wall_time_s": self.wall_time}
+
+    @classmethod
+    def from_json(cls, d):
+        return cls(d["omega_rad_s"], d["amplitude_m"], d["heading_deg"],
+                   np.array(d["rao_real"]) + 1j * np.array(d["rao_imag"]), d["settled"], d["window_change"],
+                   d["duration_s"], d["wall_time_s"])
+
+
+def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None):
+    """One regular-wave run, extended until the Fourier amplitudes have settled."""
+    sim = setup.case.simulation
+    amplitude = sim.wave_amplitude if amplitude is None else amplitude
+    T = 2 * math.pi / omega
+    dt = setup.time_step(omega)
+    wave = RegularWave(amplitude, omega, heading_deg, sim.ramp_periods * T).bind(setup.ship.database)
+    tanks = setup.tanks()
+    names = [f"{tk.geometry.spec.name}_{k}" for tk in tanks for k in tk.probes()]
+    inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
+              "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill}
+    rec = RunRecorder(path, [tk.geometry.spec.name for tk in tanks], names, inputs)
+    run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec)
+    duration = sim.ramp_periods * T + max(20 * T, 150.0)
+    settled, change = False, math.inf
+    while True:
+        h = run.run(duration, progress)
+        x_last, x_prev = window_fits(h["t"], h["x"], omega, sim.fit_periods)
+        mask = responding(x_last)
+        change = float(np.max(np.abs(x_last - x_prev)[mask] / np.abs(x_last)[mask]))
+        if change <= tol:
+            settled = True
+            break
+        if duration >= sim.max_duration:
+            break
+        duration = min(duration + 2 * sim.fit_periods * T, sim.max_duration)
+    rao = x_last / amplitude
+    rec.flush(complete=True, settled=settled, window_change=change, wall_time_s=run.wall_time,
+              rao_real=rao.real, rao_imag=rao.imag)
+    return RegularResult(omega, amplitude, heading_deg, rao, settled, change, float(h["t"][-1]), run.wall_time, h)
+
+
+def frequency_domain(setup: Setup, omegas, heading_deg=90.0):
+    tanks = setup.tanks() if setup.model == "linear" else []
+    return frequency.response(setup.ship, omegas, heading_deg, tanks)
+
+
+def peaks_and_troughs(omega, amplitude):
+    """Interior local maxima and minima of an RAO curve: lists of (omega, value), each refined by
+    a parabola through the sample and its neighbours."""
+    w, a = np.asarray(omega, float), np.asarray(amplitude, float)
+    peaks, troughs = [], []
+    for k in range(1, len(a) - 1):
+        for sign, out in ((1, peaks), (-1, troughs)):
+            if sign * a[k] > sign * a[k - 1] and sign * a[k] >= sign * a[k + 1]:
+                c = np.polyfit(w[k - 1:k + 2] - w[k], a[k - 1:k + 2], 2)
+                dw = -c[1] / (2 * c[0]) if c[0] != 0 else 0.0
+                dw = float(np.clip(dw, w[k - 1] - w[k], w[k + 1] - w[k]))
+                out.append((w[k] + dw, float(np.polyval(c, dw))))
+    return peaks, troughs
+
+
+# ----------------------------------------------------------------- sweeps
+
+def rao_table(omegas, rao):
+    """Rows for rao.csv: omega, then per DOF amplitude (m/m or deg/m) and phase (deg)."""
+    header = ["omega_rad_s"]
+    for i, d in enumerate(DOFS):
+        header += [f"{d}_{'deg_per_m' if i in ROTATIONS else 'm_per_m'}", f"{d}_phase_deg"]
+    rows = []
+    for w, r in zip(omegas, rao):
+        row = [w]
+        for i in range(6):
+            amp = abs(r[i]) * (180 / math.pi if i in ROTATIONS else 1.0)
+            row += [amp, math.degrees(np.angle(r[i]))]
+        rows.append(row)
+    return header, rows
+
+
+def write_csv(path, header, rows):
+    with open(path, "w") as f:
+        f.write(",".join(header) + "\n")
+        for row in rows:
+            f.write(",".join(f"{v:.8g}" for v in row) + "\n")
+
+
+_worker_setup = None
+
+
+def _init_worker(kwargs):
+    global _worker_setup
+    from .case import load_case
+
+    case = load_case(kwargs.pop("case_path"))
+    _worker_setup = Setup.build(case, **kwargs)
+
+
+def _run_one(omega, amplitude, heading, run_dir):
+    tag = f"omega_{omega:.4f}"
+    res = run_regular(_worker_setup, omega, amplitude=amplitude, heading_deg=heading,
+                      path=Path(run_dir) / f"{tag}.h5")
+    (Path(run_dir) / f"{tag}.json").write_text(json.dumps(res.to_json()))
+    return res
+
+
+def sweep_time_domain(case: Case, omegas, *, out, fill=None, model=None, damping_ratio=None, gamma=None,
+                      heading_deg=90.0, amplitude=None, jobs=1, progress=True):
+    """One run per frequency, each in its own result file; frequencies already done are read back."""
+    from tqdm import tqdm
+
+    run_dir = Path(out) / "runs"
+    run_dir.mkdir(parents=True, exist_ok=True)
+    results, todo = {}, []
+    for w in omegas:
+        p = run_dir / f"omega_{w:.4f}.json"
+        if p.exists():
+            results[w] = RegularResult.from_json(json.loads(p.read_text()))
+        else:
+            todo.append(w)
+    kwargs = dict(case_path=str(case.path), fill=fill, model=model, damping_ratio=damping_ratio, gamma=gamma)
+    bar = tqdm(total=len(omegas), initial=len(omegas) - len(todo), desc="RAO (time domain)", unit="freq",
+               disable=not progress)
+    if todo:
+        if jobs <= 1:
+            _init_worker(dict(kwargs))
+            for w in todo:
+                results[w] = _run_one(w, amplitude, heading_deg, run_dir)
+                bar.update(1)
+        else:
+            with ProcessPoolExecutor(jobs, initializer=_init_worker, initargs=(dict(kwargs),)) as pool:
+                futs = {pool.submit(_run_one, w, amplitude, heading_deg, run_dir): w for w in todo}
+                for f in as_completed(futs):
+                    results[futs[f]] = f.result()
+                    bar.update(1)
+    bar.close()
+    return [results[w] for w in omegas]

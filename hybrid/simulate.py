@@ -1,0 +1,135 @@
+"""The coupling loop: the Cummins ship and its tanks, step by step.
+
+Per coupling step t -> t + dt (a staggered scheme with one correction):
+  1. predict the ship at t + dt with the tanks' load extrapolated linearly from the last two steps;
+  2. advance every tank over the step under the predicted motion: its load at t + dt;
+  3. solve the ship's step again with that load, and commit it.
+The tanks return only their load in excess of the frozen liquid (which the ship's mass matrix
+carries), so what is lagged is small next to the rigid inertia and the scheme is stable when
+the liquid is 40 % of the displacement (seed 002 eqs 26-27).
+"""
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from irf import DOFS
+
+from .ship import CumminsIntegrator, Ship
+
+
+class RunRecorder:
+    """Time histories in memory and, if a path is given, in an HDF5 file written as it goes: a run
+    that stops part way leaves a readable file (attribute complete = False)."""
+
+    def __init__(self, path=None, tank_names=(), probe_names=(), inputs=None, flush_every=2000):
+        self.path = Path(path) if path else None
+        self.rows = {"t": [], "x": [], "eta": [], "tank_load": [], "probes": []}
+        self.tank_names, self.probe_names = list(tank_names), list(probe_names)
+        self.flush_every = flush_every
+        self._written = 0
+        if self.path:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            with h5py.File(self.path, "w") as h:
+                h.attrs["format"] = "shipslosh-run"
+                h.attrs["complete"] = False
+                h.attrs["dofs"] = ",".join(DOFS)
+                h.attrs["tanks"] = ",".join(self.tank_names)
+                h.attrs["probes"] = ",".join(self.probe_names)
+                for k, v in (inputs or {}).items():
+                    h.attrs[f"input_{k}"] = v
+                nt, npb = max(len(self.tank_names), 1), max(len(self.probe_names), 1)
+                for name, shape, units in (("t", (), "s"), ("x", (6,), "m | rad (surge, sway, heave, roll, pitch, yaw)"),
+                                           ("eta", (), "m, wave elevation at the origin"),
+                                           ("tank_load", (nt, 6), "N | N m, excess over the frozen liquid, about the reference point"),
+                                           ("probes", (npb,), "m")):
+                    ds = h.create_dataset(name, shape=(0,) + shape, maxshape=(None,) + shape, dtype=float,
+                                          chunks=(1024,) + shape)
+                    ds.attrs["units"] = units
+
+    def add(self, t, x, eta, tank_loads, probes):
+        self.rows["t"].append(t)
+        self.rows["x"].append(np.array(x))
+        self.rows["eta"].append(eta)
+        self.rows["tank_load"].append(np.array(tank_loads) if len(tank_loads) else np.zeros((1, 6)))
+        self.rows["probes"].append(np.array(probes) if len(probes) else np.zeros(1))
+        if self.path and len(self.rows["t"]) - self._written >= self.flush_every:
+            self.flush()
+
+    def flush(self, complete=False, **attrs):
+        if not self.path:
+            return
+        n = len(self.rows["t"])
+        with h5py.File(self.path, "a") as h:
+            for name, rows in self.rows.items():
+                if n > self._written:
+                    ds = h[name]
+                    ds.resize(n, axis=0)
+                    ds[self._written:n] = np.asarray(rows[self._written:n])
+            h.attrs["complete"] = complete
+            for k, v in attrs.items():
+                h.attrs[k] = v
+        self._written = n
+
+    def arrays(self):
+        return {k: np.asarray(v) for k, v in self.rows.items()}
+
+
+class CoupledRun:
+    """A ship, its tanks and a wave, advanced on a fixed coupling step."""
+
+    def __init__(self, ship: Ship, tanks, wave, dt, *, memory="convolution", recorder=None, x0=None, v0=None):
+        self.ship, self.tanks, self.wave, self.dt = ship, list(tanks), wave, float(dt)
+        self.integrator = CumminsIntegrator(ship, dt, memory)
+        self.integrator.start(x0, v0, wave.force(0.0) if wave is not None else None)
+        self._loads = [np.zeros((len(self.tanks), 6))] * 2
+        names = []
+        for i, tank in enumerate(self.tanks):
+            names += [f"{tank.geometry.spec.name}_{k}" for k in tank.probes()]
+        self.recorder = recorder or RunRecorder(tank_names=[t.geometry.spec.name for t in self.tanks], probe_names=names)
+        self._record()
+        self.wall_time = 0.0
+
+    def _probe_values(self):
+        return [v for tank in self.tanks for v in tank.probes().values()]
+
+    def _record(self):
+        s = self.integrator.state
+        eta = self.wave.elevation(s.t) if self.wave is not None else 0.0
+        self.recorder.add(s.t, s.x, eta, self._loads[-1], self._probe_values())
+
+    def step(self):
+        integ = self.integrator
+        s0 = integ.state
+        t1 = s0.t + self.dt
+        f_wave = self.wave.force(t1) if self.wave is not None else np.zeros(6)
+        if not self.tanks:
+            integ.commit(integ.step(f_wave))
+        else:
+            guess = (2.0 * self._loads[-1] - self._loads[-2]).sum(axis=0)
+            trial = integ.step(f_wave + guess)
+            loads = np.array([tank.advance(self.dt, s0, trial) for tank in self.tanks])
+            integ.commit(integ.step(f_wave + loads.sum(axis=0)))
+            self._loads = [self._loads[-1], loads]
+        x = integ.state.x
+        if not np.all(np.isfinite(x)):
+            raise FloatingPointError(f"ship motion is not finite at t = {t1:.4g} s; the coupling step "
+                                     f"{self.dt} s may be too large for the tanks")
+        self._record()
+
+    def run(self, duration, progress=None):
+        n = int(math.ceil(round((duration - self.integrator.state.t) / self.dt, 9)))
+        t0 = time.perf_counter()
+        try:
+            for k in range(n):
+                self.step()
+                if progress is not None:
+                    progress(1)
+        finally:
+            self.wall_time += time.perf_counter() - t0
+            self.recorder.flush(complete=False, wall_time_s=self.wall_time)
+        return self.recorder.arrays()

@@ -1,0 +1,142 @@
+"""Tank models behind one interface.
+
+Every model is built for one tank of the case at one filling and offers:
+  frozen: the liquid as a rigid mass (mass, centroid relative to the ship's reference point,
+          inertia about its centroid), which the ship's mass matrix already carries;
+  advance(dt, s0, s1) -> (6,) the liquid's load on the ship about the reference point at the
+          end of the step, in excess of the frozen liquid's, for the ship's motion going from
+          state s0 to s1 (hybrid.ship.ShipState);
+  frequency_matrix(w) -> (6, 6) complex T(w) (load -T x), for the models that have one;
+  probes() -> dict of named scalars to record (free-surface elevations at the walls, m).
+
+Models: "none" (no liquid: the ship's frozen liquid is replaced by ballast at the reference
+point, see Ship.with_cargo), "rigid" (frozen: adds nothing), "linear" (hybrid.tanks.linear),
+"vof" (hybrid.tanks.vof: a vof2d transverse section).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..case import TankSpec
+
+MODELS = ("none", "rigid", "linear", "vof")
+
+
+@dataclass(frozen=True)
+class TankGeometry:
+    """A box tank at a filling, placed relative to the ship's reference point (ship axes)."""
+    spec: TankSpec
+    fill: float                       # fraction of the tank height
+    draught: float                    # m, to place the tank bottom (above the keel) in ship axes
+    reference_point: tuple            # m, ship axes
+
+    def __post_init__(self):
+        if not 0.0 < self.fill < 1.0:
+            raise ValueError(f"tank {self.spec.name!r}: fill {self.fill} is outside (0, 1); give a fraction "
+                             "of the tank height, e.g. 0.18")
+
+    @property
+    def depth(self):
+        return self.fill * self.spec.height
+
+    @property
+    def z_bottom(self):
+        return self.spec.bottom_above_keel - self.draught
+
+    @property
+    def centre(self):
+        """Centre of the tank bottom, ship axes (m)."""
+        return np.array([0.5 * sum(self.spec.x_range), self.spec.y_centre, self.z_bottom])
+
+    @property
+    def lever(self):
+        """Tank bottom centre relative to the reference point (m)."""
+        return self.centre - np.asarray(self.reference_point, float)
+
+    @property
+    def reference_height(self):
+        """Height of the reference point above the tank bottom (m)."""
+        return float(self.reference_point[2] - self.z_bottom)
+
+    @property
+    def liquid_mass(self):
+        s = self.spec
+        return s.liquid_density * s.length * s.breadth * self.depth
+
+    def frozen(self):
+        """(mass kg, centroid relative to the reference point m, inertia about the centroid kg m^2)."""
+        s, m, h = self.spec, self.liquid_mass, self.depth
+        centroid = self.lever + np.array([0.0, 0.0, 0.5 * h])
+        inertia = (m / 12.0) * np.diag([s.breadth**2 + h**2, s.length**2 + h**2, s.length**2 + s.breadth**2])
+        return m, centroid, inertia
+
+    def transverse_map(self):
+        """J (2, 6): (horizontal motion of the plane's point C at the reference height, heel) from
+        the ship's DOFs, for the transverse plane (tank x = ship y, tank y = ship z)."""
+        J = np.zeros((2, 6))
+        J[0, 1], J[0, 5] = 1.0, self.lever[0]
+        J[1, 3] = 1.0
+        return J
+
+    def longitudinal_map(self):
+        """The same for the longitudinal plane (tank x = ship x, tank y = ship z; heel = -pitch)."""
+        J = np.zeros((2, 6))
+        J[0, 0], J[0, 5] = 1.0, -self.lever[1]
+        J[1, 4] = -1.0
+        return J
+
+
+class RigidTank:
+    """Frozen liquid: the ship carries it, so no excess load."""
+    kind = "rigid"
+
+    def __init__(self, geometry: TankGeometry):
+        self.geometry = geometry
+
+    def advance(self, dt, s0, s1):
+        return np.zeros(6)
+
+    def frequency_matrix(self, omega):
+        return np.zeros((6, 6), complex)
+
+    def probes(self):
+        return {}
+
+
+def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None, dt=None):
+    """The tank models of the case at one filling (one per [[tanks]] entry)."""
+    from .linear import LinearTank
+
+    if model not in MODELS:
+        raise ValueError(f"tank model must be one of {', '.join(MODELS)}; got {model!r}")
+    if model == "none":
+        return []
+    opts = case.tank_model
+    geoms = [TankGeometry(spec, fill, case.hull.draught, tuple(case.reference_point)) for spec in case.tanks]
+    if model == "rigid":
+        return [RigidTank(gm) for gm in geoms]
+    zeta = opts.damping_ratio if damping_ratio is None else damping_ratio
+    if model == "linear":
+        return [LinearTank(gm, g=case.g, modes=modes or opts.modes, damping_ratio=zeta) for gm in geoms]
+    from .vof import VofTank
+
+    return [VofTank(gm, g=case.g, cells=tuple(cells or opts.vof_cells)) for gm in geoms]
+
+
+def ship_for_model(ship, case, fill, model):
+    """The ship that goes with a tank model. With [mass] includes_tank_liquid = true (the default)
+    the case's mass properties carry the frozen liquid; 'none' then replaces it by ballast at the
+    reference point. With false they are the ship and ballast without the liquid (seed 002's
+    experiments, displacement kept by ballast); every model but 'none' then adds the liquid as
+    cargo, which lowers the centre of gravity: the restoring correction of seed 002 eqs 28-30."""
+    if not case.tanks:
+        return ship
+    included = case.mass.includes_tank_liquid
+    if (model == "none") != included:
+        return ship
+    for spec in case.tanks:
+        m, c, i = TankGeometry(spec, fill, case.hull.draught, tuple(case.reference_point)).frozen()
+        ship = ship.with_cargo(m, c, i, sign=-1.0 if included else 1.0)
+    return ship

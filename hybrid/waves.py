@@ -1,0 +1,95 @@
+"""Incident waves and their excitation forces on the ship, in time.
+
+The wave elevation is given at the origin of ship axes (where the BEM excitation phases are
+referred): eta(t) = Re(A exp(i w t)) for a regular wave, a sum of such for an irregular sea.
+Forces start from zero through a smooth ramp so that the run does not begin with an impulse.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .coefficients import excitation
+
+
+def ramp(t, duration):
+    """0 -> 1 over duration with zero slope at both ends."""
+    if duration <= 0:
+        return 1.0
+    s = min(max(t / duration, 0.0), 1.0)
+    return 0.5 * (1.0 - math.cos(math.pi * s))
+
+
+@dataclass
+class RegularWave:
+    amplitude: float          # m
+    omega: float              # rad/s
+    heading_deg: float        # direction the waves travel to: 90 beam, 180 head
+    ramp_time: float          # s
+
+    def __post_init__(self):
+        if not (self.amplitude > 0 and math.isfinite(self.amplitude)):
+            raise ValueError(f"wave amplitude must be a finite number > 0 m, got {self.amplitude}")
+        if not (self.omega > 0 and math.isfinite(self.omega)):
+            raise ValueError(f"wave omega must be a finite number > 0 rad/s, got {self.omega}")
+
+    def bind(self, db):
+        self._f = self.amplitude * excitation(db, self.omega, self.heading_deg)[0]
+        return self
+
+    def elevation(self, t):
+        return ramp(t, self.ramp_time) * self.amplitude * math.cos(self.omega * t)
+
+    def force(self, t):
+        return ramp(t, self.ramp_time) * np.real(self._f * np.exp(1j * self.omega * t))
+
+
+def jonswap(omega, hs, tp, gamma=3.3):
+    """JONSWAP spectral density S(w) (m^2 s/rad) for significant height hs (m) and peak period tp (s),
+    normalised so that 4 sqrt(m0) = hs over the whole frequency axis."""
+    w = np.asarray(omega, float)
+    wp = 2.0 * np.pi / tp
+    sigma = np.where(w <= wp, 0.07, 0.09)
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        pm = np.where(w > 0, w**-5.0 * np.exp(-1.25 * (wp / np.maximum(w, 1e-12)) ** 4), 0.0)
+        peak = gamma ** np.exp(-((w - wp) ** 2) / (2.0 * sigma**2 * wp**2))
+    s = pm * peak
+    wf = np.linspace(0.05 * wp, 20 * wp, 40001)        # normalisation on a fine grid
+    sf = wf**-5.0 * np.exp(-1.25 * (wp / wf) ** 4) * gamma ** np.exp(
+        -((wf - wp) ** 2) / (2.0 * np.where(wf <= wp, 0.07, 0.09) ** 2 * wp**2))
+    m0 = np.trapezoid(sf, wf)
+    return s * (hs**2 / 16.0) / m0
+
+
+@dataclass
+class IrregularWave:
+    """Long-crested JONSWAP sea by superposition of n components with random phases (seeded, so
+    a run is reproducible), frequencies spread inside the database range with a random offset
+    within each bin so the record does not repeat within n / (bin width) seconds."""
+    hs: float
+    tp: float
+    gamma: float
+    heading_deg: float
+    seed: int = 1
+    components: int = 200
+    ramp_time: float = 0.0
+
+    def bind(self, db):
+        rng = np.random.default_rng(self.seed)
+        lo, hi = db.omega[0], db.omega[-1]
+        edges = np.linspace(lo, hi, self.components + 1)
+        dw = edges[1] - edges[0]
+        self.omegas = edges[:-1] + dw * rng.uniform(0.05, 0.95, self.components)
+        self.amplitudes = np.sqrt(2.0 * jonswap(self.omegas, self.hs, self.tp, self.gamma) * dw)
+        self.phases = rng.uniform(0.0, 2.0 * np.pi, self.components)
+        self._c = self.amplitudes * np.exp(1j * self.phases)
+        self._f = self._c[:, None] * excitation(db, self.omegas, self.heading_deg)
+        return self
+
+    def elevation(self, t):
+        return ramp(t, self.ramp_time) * float(np.real(np.sum(self._c * np.exp(1j * self.omegas * t))))
+
+    def force(self, t):
+        return ramp(t, self.ramp_time) * np.real(np.exp(1j * self.omegas * t) @ self._f)

@@ -1,0 +1,77 @@
+"""`hybrid tanks`, `hybrid rao`, `hybrid run` end to end, and their errors."""
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+from hybrid.cli import main
+
+ROOT = Path(__file__).parents[1]
+
+
+def test_tanks_prints_table_one(capsys):
+    assert main(["tanks", str(ROOT / "cases" / "fpso.toml")]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    rows = {ln.split()[0]: ln.split()[1:] for ln in lines if ln.strip().endswith("4.06")}
+    assert rows["18%"][:3] == ["0.493", "0.467", "0.412"]
+    assert rows["37%"][:3] == ["0.660", "0.629", "0.562"]
+    assert rows["56%"][:3] == ["0.741", "0.711", "0.644"]
+
+
+def read_csv(path):
+    lines = Path(path).read_text().splitlines()
+    return lines[0].split(","), np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]])
+
+
+def test_rao_time_domain_resumes_and_matches_frequency_domain(coarse_fpso, tmp_path, capsys):
+    case, _ = coarse_fpso
+    fd_dir, td_dir = tmp_path / "fd", tmp_path / "td"
+    common = [str(case.path), "--fill", "0.37", "--tank", "linear", "--omega", "0.4:0.8:3", "--quiet"]
+    assert main(["rao", *common, "--domain", "freq", "--out", str(fd_dir)]) == 0
+    assert main(["rao", *common, "--domain", "time", "--out", str(td_dir), "--jobs", "2"]) == 0
+    header, fd = read_csv(fd_dir / "rao.csv")
+    _, td = read_csv(td_dir / "rao.csv")
+    assert header[:3] == ["omega_rad_s", "surge_m_per_m", "surge_phase_deg"] and "roll_deg_per_m" in header
+    k = header.index("roll_deg_per_m")
+    assert np.abs(td[:, k] - fd[:, k]).max() < 0.02 * fd[:, k].max()
+    assert (td_dir / "rao.png").exists()
+    runs = sorted((td_dir / "runs").glob("*.h5"))
+    assert len(runs) == 3
+    with h5py.File(runs[0]) as h:
+        assert h.attrs["complete"] and h["x"].attrs["units"].startswith("m | rad")
+        assert h["tank_load"].shape[1:] == (2, 6)
+    # a rerun does not redo finished frequencies: delete one and only that one is run again
+    stamp = {p.name: p.stat().st_mtime_ns for p in runs}
+    (td_dir / "runs" / runs[1].name).unlink()
+    (td_dir / "runs" / runs[1].name.replace(".h5", ".json")).unlink()
+    assert main(["rao", *common, "--domain", "time", "--out", str(td_dir)]) == 0
+    after = {p.name: p.stat().st_mtime_ns for p in sorted((td_dir / "runs").glob("*.h5"))}
+    assert after[runs[0].name] == stamp[runs[0].name] and after[runs[2].name] == stamp[runs[2].name]
+    assert runs[1].name in after
+    _, td2 = read_csv(td_dir / "rao.csv")
+    np.testing.assert_allclose(td2, td, rtol=1e-9)
+
+
+def test_run_writes_history_and_plot(coarse_fpso, tmp_path, capsys):
+    case, _ = coarse_fpso
+    out = tmp_path / "run.h5"
+    assert main(["run", str(case.path), "--omega", "0.6", "--fill", "0.18", "--tank", "linear", "--out", str(out),
+                 "--plot", "--quiet"]) == 0
+    text = capsys.readouterr().out
+    assert "roll" in text and "deg/m" in text and "settled: True" in text
+    with h5py.File(out) as h:
+        assert h.attrs["input_omega_rad_s"] == 0.6 and h["t"].shape[0] == h["x"].shape[0] > 1000
+        assert h.attrs["probes"] == "aft_eta_port_m,aft_eta_aft_m,fore_eta_port_m,fore_eta_aft_m"
+    assert out.with_suffix(".png").exists()
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--omega", "0.3:0.2:5"], "START < STOP"),
+    (["--omega", "abc"], "START:STOP:N"),
+    (["--fill", "1.2"], "outside (0, 1)"),
+])
+def test_bad_input_gives_one_clear_error(coarse_fpso, argv, message, capsys):
+    case, _ = coarse_fpso
+    assert main(["rao", str(case.path), "--domain", "freq", "--tank", "linear", *argv]) == 2
+    assert message in capsys.readouterr().err

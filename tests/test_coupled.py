@@ -1,0 +1,180 @@
+"""The Cummins ship with its tanks on the (coarse) FPSO: time domain against frequency domain,
+frozen liquid against cargo, free decay, and the VOF tanks against the linear ones."""
+import math
+
+import numpy as np
+import pytest
+
+from hybrid.rao import Setup, frequency_domain, harmonic_fit, run_regular, window_fits
+from hybrid.ship import Ship
+from hybrid.simulate import CoupledRun
+from hybrid.tanks import TankGeometry
+from hybrid.waves import RegularWave
+
+OMEGAS = np.array([0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 1.0, 1.2])
+BEAM = (1, 2, 3)                       # sway, heave, roll
+
+
+def td_raos(setup, omegas):
+    out = []
+    for w in omegas:
+        r = run_regular(setup, w)
+        assert r.settled, (w, r.change)
+        out.append(r.rao)
+    return np.array(out)
+
+
+def assert_close_to_peak(td, fd, tol, label):
+    for i in BEAM:
+        peak = np.abs(fd[:, i]).max()
+        err = np.abs(td[:, i] - fd[:, i]).max() / peak
+        assert err < tol, f"{label}: DOF {i} differs by {100 * err:.2f} % of the peak"
+
+
+def test_no_tanks_time_domain_equals_frequency_domain(coarse_fpso):
+    """Kernel, integrator and Fourier analysis together: complex RAOs within 1 % of the peak."""
+    case, db = coarse_fpso
+    setup = Setup.build(case, model="none", fill=0.18, gamma=0.10, db=db)
+    fd = frequency_domain(setup, OMEGAS)
+    td = td_raos(setup, OMEGAS)
+    assert_close_to_peak(td, fd, 0.01, "no tanks")
+
+
+@pytest.mark.parametrize("fill", [0.18, 0.37, 0.56])
+def test_linear_tanks_time_domain_equals_frequency_domain(coarse_fpso, fill):
+    """The staggered coupling loop with the modal tanks against the 6x6 tank matrices: 2 % of the peak."""
+    case, db = coarse_fpso
+    setup = Setup.build(case, fill=fill, model="linear", gamma=0.10, db=db)
+    fd = frequency_domain(setup, OMEGAS)
+    td = td_raos(setup, OMEGAS)
+    assert_close_to_peak(td, fd, 0.02, f"linear tanks at {fill}")
+    # and the tanks do something: the roll RAO differs from the frozen liquid's by more than the tolerance
+    frozen = frequency_domain(Setup.build(case, fill=fill, model="rigid", gamma=0.10, db=db), OMEGAS)
+    assert np.abs(fd[:, 3] - frozen[:, 3]).max() > 0.2 * np.abs(frozen[:, 3]).max()
+
+
+def box_mass_properties(spec, fill, draught, ref, n=24):
+    """The tank liquid's 6x6 mass matrix about the reference point and its centroid, by midpoint
+    integration over the box: independent of the model's closed forms."""
+    geo = TankGeometry(spec, fill, draught, ref)
+    lo = geo.centre - np.asarray(ref) - np.array([spec.length / 2, spec.breadth / 2, 0.0])
+    size = np.array([spec.length, spec.breadth, geo.depth])
+    u = (np.arange(n) + 0.5) / n
+    P = np.stack(np.meshgrid(*(lo[k] + size[k] * u for k in range(3)), indexing="ij"), -1).reshape(-1, 3)
+    dm = spec.liquid_density * np.prod(size) / len(P)
+    M = np.zeros((6, 6))
+    M[:3, :3] = dm * len(P) * np.eye(3)
+    for r in P:
+        S = np.array([[0, -r[2], r[1]], [r[2], 0, -r[0]], [-r[1], r[0], 0]])
+        M[:3, 3:] -= dm * S
+        M[3:, :3] += dm * S
+        M[3:, 3:] += dm * (r @ r * np.eye(3) - np.outer(r, r))
+    return M, P.mean(axis=0), dm * len(P)
+
+
+def test_rigid_liquid_equals_liquid_counted_as_cargo(coarse_fpso):
+    """`rigid` (the case's mass properties, liquid frozen) against `none` (liquid replaced by ballast
+    at the reference point) with the liquid put back as cargo from a direct integration over the
+    tanks: RAOs within 0.1 %. The 'none' ship really differs (roll GM and inertia)."""
+    case, db = coarse_fpso
+    fill = 0.37
+    rigid = Setup.build(case, fill=fill, model="rigid", gamma=0.10, db=db)
+    none = Setup.build(case, fill=fill, model="none", gamma=0.10, db=db)
+    s = none.ship
+    M, C = s.mass_matrix.copy(), s.stiffness.copy()
+    for spec in case.tanks:
+        Mc, centroid, m = box_mass_properties(spec, fill, case.hull.draught, tuple(case.reference_point))
+        M += Mc
+        M[:3, :3] -= m * np.eye(3)                 # the ballast it replaces
+        C[3, 3] -= m * case.g * centroid[2]
+        C[4, 4] -= m * case.g * centroid[2]
+    cargo = Ship(M, s.added_mass_inf, C, rigid.ship.linear_damping, s.radiation, s.database)
+    w = np.linspace(0.3, 1.2, 31)
+    r_rigid = frequency_domain(rigid, w)
+    r_cargo = frequency.response(cargo, w, 90.0)
+    r_none = frequency_domain(none, w)
+    for i in BEAM:
+        peak = np.abs(r_rigid[:, i]).max()
+        assert np.abs(r_rigid[:, i] - r_cargo[:, i]).max() < 1e-3 * peak
+    assert np.abs(r_rigid[:, 3] - r_none[:, 3]).max() > 0.05 * np.abs(r_rigid[:, 3]).max()
+    # the coupling loop with `rigid` tanks is the no-tank ship
+    td = run_regular(rigid, 0.5).rao
+    assert np.abs(td[3] - frequency_domain(rigid, [0.5])[0, 3]) < 0.01 * np.abs(r_rigid[:, 3]).max()
+
+
+from hybrid import frequency  # noqa: E402
+
+
+def test_roll_free_decay_period_and_energy(coarse_fpso):
+    """2 deg initial heel, no tanks, radiation damping only: the period is the frequency domain's
+    natural period within 1 % and the mechanical energy never exceeds its initial value."""
+    case, db = coarse_fpso
+    setup = Setup.build(case, model="none", fill=0.18, gamma=0.0, db=db)
+    ship = setup.ship
+    w = np.linspace(0.35, 0.7, 3501)
+    fd = frequency.response(ship, w, 90.0)
+    # the undamped natural frequency: where the real part of the roll impedance vanishes
+    a, b = __import__("hybrid.coefficients", fromlist=["x"]).radiation_coefficients(db, w)
+    m = ship.mass_matrix
+    z = [(-wi**2 * (m + ai) + ship.stiffness)[np.ix_([1, 3], [1, 3])] for wi, ai in zip(w, a)]
+    det = np.array([np.linalg.det(zi) for zi in z])
+    k = int(np.nonzero(np.diff(np.sign(det)))[0][0])
+    wn = w[k]
+    x0 = np.zeros(6)
+    x0[3] = math.radians(2.0)
+    dt = 0.05
+    run = CoupledRun(ship, [], None, dt, x0=x0)
+    h = run.run(8 * 2 * np.pi / wn)
+    t, roll = h["t"], h["x"][:, 3]
+    up = np.nonzero((roll[:-1] < 0) & (roll[1:] >= 0))[0]
+    tc = t[up] - roll[up] * dt / (roll[up + 1] - roll[up])
+    period = np.mean(np.diff(tc))
+    assert abs(period * wn / (2 * np.pi) - 1.0) < 0.01, (period, 2 * np.pi / wn)
+    # energy: kinetic with M + A(inf), potential with C
+    me = ship.mass_matrix + ship.added_mass_inf
+    v = np.gradient(h["x"], t, axis=0)
+    energy = 0.5 * np.einsum("ni,ij,nj->n", v, me, v) + 0.5 * np.einsum("ni,ij,nj->n", h["x"], ship.stiffness, h["x"])
+    assert energy.max() <= energy[0] * (1 + 2e-3)
+    assert energy[-1] < 0.9 * energy[0]            # radiation does damp roll
+
+
+@pytest.mark.parametrize("fill", [0.18, 0.56])
+def test_vof_tanks_stable_and_close_to_linear_at_small_amplitude(coarse_fpso, fill):
+    """Coupled VOF sections (48 x 34 cells, about 1 m) in 0.1 m beam waves: 30 roll periods
+    without blow-up, and the roll amplitude within 10 % of the linear tanks' at 0.4 and 0.9 rad/s.
+    The linear tanks carry no modal damping here: the VOF section's own free decay on this grid
+    gives a damping ratio of |zeta| < 1e-3 (the physical one at 47 m scale is ~1e-4)."""
+    case, db = coarse_fpso
+    amp = 0.1
+    roll_period = 2 * np.pi / 0.5
+    for w in (0.4, 0.9):
+        result = {}
+        for model in ("linear", "vof"):
+            setup = Setup.build(case, fill=fill, model=model, gamma=0.10, damping_ratio=0.0, db=db)
+            T = 2 * np.pi / w
+            wave = RegularWave(amp, w, 90.0, 3 * T).bind(db)
+            run = CoupledRun(setup.ship, setup.tanks(), wave, setup.time_step(w))
+            h = run.run(max(30 * roll_period, 30 * T))
+            assert np.all(np.isfinite(h["x"]))
+            result[model] = abs(window_fits(h["t"], h["x"], w, 5)[0][3])
+        assert abs(result["vof"] / result["linear"] - 1.0) < 0.10, (fill, w, result)
+
+
+def test_liquid_given_apart_is_added_as_cargo(coarse_fpso):
+    """[mass] includes_tank_liquid = false: the case's mass properties are ship and ballast only;
+    the tanks' liquid is added (seed 002 eqs 28-30: the centre of gravity drops, roll restoring
+    rises by m g (z_R - z_liquid) per tank) and 'none' is then the case's ship as it is."""
+    import dataclasses
+
+    case, db = coarse_fpso
+    apart = dataclasses.replace(case, mass=dataclasses.replace(case.mass, includes_tank_liquid=False))
+    fill = 0.56
+    with_liquid = Setup.build(apart, fill=fill, model="rigid", db=db).ship
+    bare = Setup.build(apart, fill=fill, model="none", db=db).ship
+    assert np.array_equal(bare.stiffness, db.hydrostatic_stiffness)
+    gain = 0.0
+    for spec in case.tanks:
+        m, c, _ = TankGeometry(spec, fill, case.hull.draught, tuple(case.reference_point)).frozen()
+        gain += m * case.g * (case.reference_point[2] - (c[2] + case.reference_point[2]))
+    assert abs((with_liquid.stiffness[3, 3] - bare.stiffness[3, 3]) / gain - 1.0) < 1e-12
+    assert gain > 0.005 * bare.stiffness[3, 3]      # 1.2 % at 56 % (the liquid sits 0.5 m below G)
