@@ -138,7 +138,7 @@ def cmd_run(args):
 
 def cmd_rao(args):
     from .plots import plot_raos
-    from .rao import frequency_domain, peaks_and_troughs, rao_table, sweep_time_domain, write_csv
+    from .rao import frequency_domain, peaks_and_troughs, rao_table, write_csv
 
     case = load_case(args.case)
     setup = _setup(args, case)
@@ -149,11 +149,14 @@ def cmd_rao(args):
     if args.domain == "freq":
         rao = frequency_domain(setup, omegas, args.heading)
     else:
-        res = sweep_time_domain(case, omegas, out=out, fill=setup.fill, model=setup.model,
-                                damping_ratio=args.tank_damping, gamma=args.gamma, heading_deg=args.heading,
-                                amplitude=args.amplitude, jobs=args.jobs, progress=not args.quiet)
-        rao = np.array([r.rao for r in res])
-        unsettled = [f"{r.omega:.3g}" for r in res if not r.settled]
+        from .sweep import RunSpec, run_sweep
+
+        specs = [RunSpec(float(w), setup.model, setup.fill, args.heading, args.amplitude, args.tank_damping, args.gamma)
+                 for w in omegas]
+        res = run_sweep(case.path, specs, out, jobs=args.jobs, scheduler=args.scheduler, progress=not args.quiet,
+                        desc="RAO (time domain)")
+        rao = np.array([np.array(r["rao_real"]) + 1j * np.array(r["rao_imag"]) for r in res])
+        unsettled = [f"{r['omega_rad_s']:.3g}" for r in res if not r["settled"]]
         if unsettled:
             print(f"warning: not settled within max_duration at omega = {', '.join(unsettled)} rad/s", file=sys.stderr)
     header, rows = rao_table(omegas, rao)
@@ -206,6 +209,28 @@ def cmd_tanks(args):
     return 0
 
 
+def cmd_compare(args):
+    from .compare import compare
+
+    case = load_case(args.case)
+    out = Path(args.out) if args.out else _out_dir(case, None) / ("compare_quick" if args.quick else "compare")
+    try:
+        pngs, table = compare(case, fills=args.fill, quick=args.quick, out=out, jobs=args.jobs,
+                              scheduler=args.scheduler, amplitude=args.amplitude, progress=not args.quiet,
+                              headings=tuple(args.seas or ("beam", "head")))
+    except ValueError as e:
+        raise CaseError(str(e)) from None
+    print(f"{'seas':5s} {'dof':5s} {'fill':>5s} {'way':10s} {'kind':6s} {'omega':>7s} {'deg/m':>7s}")
+    for seas, dof, fill, way, kind, w, a in table:
+        if a > 1e-3:
+            print(f"{seas:5s} {dof:5s} {100 * fill:4.0f}% {way:10s} {kind:6s} {w:7.3f} {a:7.3f}")
+    for p in pngs:
+        print(p)
+    print(out / "curves.csv")
+    print(out / "peaks.csv")
+    return 0
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="hybrid", description=(
         "Ship motions in waves coupled with tank sloshing: BEM coefficients, retardation functions, "
@@ -252,8 +277,21 @@ def build_parser():
     a.add_argument("--domain", choices=("time", "freq"), default="freq")
     a.add_argument("--omega", default="0.3:1.2:19", help="START:STOP:N in rad/s (default 0.3:1.2:19)")
     a.add_argument("--jobs", type=int, default=1, help="parallel processes for the time domain")
+    a.add_argument("--scheduler", help="address of a Dask distributed scheduler to run the time domain on "
+                                       "(pip install dask[distributed])")
     tank_options(a)
     a.set_defaults(func=cmd_rao)
+    c = sub.add_parser("compare", help="RAOs per filling four ways: FD frozen, FD linear, TD linear, TD VOF")
+    c.add_argument("case")
+    c.add_argument("--fill", type=float, action="append", help="filling (repeatable; default the case's)")
+    c.add_argument("--quick", action="store_true", help="coarse VOF grids and about 12 frequencies")
+    c.add_argument("--seas", action="append", choices=("beam", "head"), help="default both")
+    c.add_argument("--amplitude", type=float, help="wave amplitude of the time-domain runs, m")
+    c.add_argument("--jobs", type=int, default=1)
+    c.add_argument("--scheduler", help="Dask scheduler address")
+    c.add_argument("--out")
+    c.add_argument("--quiet", action="store_true")
+    c.set_defaults(func=cmd_compare)
     n = sub.add_parser("tanks", help="natural frequencies of the tanks (seed 002 Table I) and the free-surface GM loss")
     n.add_argument("case")
     n.add_argument("--fill", type=float, action="append", help="filling (repeatable; default the case's)")

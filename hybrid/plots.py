@@ -1,6 +1,8 @@
 """Figures a naval architect would rather look at than read. Agg backend: no screen needed."""
 from __future__ import annotations
 
+import math
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -55,12 +57,14 @@ def plot_radiation(path, db, model, entries=((3, 3), (1, 1), (2, 2), (1, 3))):
     return path
 
 
-def plot_raos(path, curves, heading_deg, marks=(), title=""):
-    """RAO amplitudes (m/m, deg/m) of the DOFs the heading excites. curves: {label: (omega, rao (n, 6))};
-    marks: frequencies to mark (tank natural frequencies), as (omega, label)."""
-    dofs = (1, 2, 3) if abs(((heading_deg - 90) + 180) % 360 - 180) < 45 or abs(((heading_deg + 90) + 180) % 360 - 180) < 45 \
-        else (0, 2, 4)
-    fig, axes = plt.subplots(1, len(dofs), figsize=(4.2 * len(dofs), 3.6))
+def plot_raos(path, curves, heading_deg, marks=(), title="", dofs=None):
+    """RAO amplitudes (m/m, deg/m). curves: {label: (omega, rao (n, 6))}; marks: frequencies to
+    mark (tank natural frequencies), as (omega, label); dofs: default those the heading excites."""
+    if dofs is None:
+        beam = abs(math.sin(math.radians(heading_deg))) > 0.7
+        dofs = (1, 2, 3) if beam else (0, 2, 4)
+    fig, axes = plt.subplots(1, len(dofs), figsize=(4.2 * len(dofs) if len(dofs) > 1 else 6.4, 3.8), squeeze=False)
+    axes = axes[0]
     for ax, i in zip(axes, dofs):
         scale, unit = (180.0 / np.pi, "deg/m") if i >= 3 else (1.0, "m/m")
         for label, (w, r) in curves.items():
@@ -69,6 +73,7 @@ def plot_raos(path, curves, heading_deg, marks=(), title=""):
         for w0, lab in marks:
             ax.axvline(w0, color="0.6", lw=0.8, ls="--")
             ax.text(w0, ax.get_ylim()[1] * 0.95, lab, rotation=90, fontsize=7, va="top", ha="right", color="0.4")
+        ax.set_ylim(bottom=0)
         _finish(ax, f"{DOFS[i]} RAO ({unit})", "omega (rad/s)", legend=(i == dofs[0]))
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()

@@ -7,11 +7,8 @@ within 1 % for every DOF that responds, or the case's max_duration is reached (t
 """
 from __future__ import annotations
 
-import json
 import math
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -92,8 +89,9 @@ class Setup:
         ship = ship_for_model(ship, case, fill, model)
         return cls(case, ship, fill, model, damping_ratio, vof_cells)
 
-    def tanks(self):
-        return build_tanks(self.case, self.fill, self.model, damping_ratio=self.damping_ratio, cells=self.vof_cells)
+    def tanks(self, plane="transverse"):
+        return build_tanks(self.case, self.fill, self.model, damping_ratio=self.damping_ratio, cells=self.vof_cells,
+                           plane=plane)
 
     def time_step(self, omega):
         sim = self.case.simulation
@@ -124,14 +122,16 @@ class RegularResult:
                    d["duration_s"], d["wall_time_s"])
 
 
-def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None):
-    """One regular-wave run, extended until the Fourier amplitudes have settled."""
+def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None,
+                plane="transverse"):
+    """One regular-wave run, extended until the Fourier amplitudes have settled. plane: of the VOF
+    tank sections (transverse for beam seas, longitudinal for head seas)."""
     sim = setup.case.simulation
     amplitude = sim.wave_amplitude if amplitude is None else amplitude
     T = 2 * math.pi / omega
     dt = setup.time_step(omega)
     wave = RegularWave(amplitude, omega, heading_deg, sim.ramp_periods * T).bind(setup.ship.database)
-    tanks = setup.tanks()
+    tanks = setup.tanks(plane)
     names = [f"{tk.geometry.spec.name}_{k}" for tk in tanks for k in tk.probes()]
     inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
               "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill}
@@ -198,55 +198,3 @@ def write_csv(path, header, rows):
         f.write(",".join(header) + "\n")
         for row in rows:
             f.write(",".join(f"{v:.8g}" for v in row) + "\n")
-
-
-_worker_setup = None
-
-
-def _init_worker(kwargs):
-    global _worker_setup
-    from .case import load_case
-
-    case = load_case(kwargs.pop("case_path"))
-    _worker_setup = Setup.build(case, **kwargs)
-
-
-def _run_one(omega, amplitude, heading, run_dir):
-    tag = f"omega_{omega:.4f}"
-    res = run_regular(_worker_setup, omega, amplitude=amplitude, heading_deg=heading,
-                      path=Path(run_dir) / f"{tag}.h5")
-    (Path(run_dir) / f"{tag}.json").write_text(json.dumps(res.to_json()))
-    return res
-
-
-def sweep_time_domain(case: Case, omegas, *, out, fill=None, model=None, damping_ratio=None, gamma=None,
-                      heading_deg=90.0, amplitude=None, jobs=1, progress=True):
-    """One run per frequency, each in its own result file; frequencies already done are read back."""
-    from tqdm import tqdm
-
-    run_dir = Path(out) / "runs"
-    run_dir.mkdir(parents=True, exist_ok=True)
-    results, todo = {}, []
-    for w in omegas:
-        p = run_dir / f"omega_{w:.4f}.json"
-        if p.exists():
-            results[w] = RegularResult.from_json(json.loads(p.read_text()))
-        else:
-            todo.append(w)
-    kwargs = dict(case_path=str(case.path), fill=fill, model=model, damping_ratio=damping_ratio, gamma=gamma)
-    bar = tqdm(total=len(omegas), initial=len(omegas) - len(todo), desc="RAO (time domain)", unit="freq",
-               disable=not progress)
-    if todo:
-        if jobs <= 1:
-            _init_worker(dict(kwargs))
-            for w in todo:
-                results[w] = _run_one(w, amplitude, heading_deg, run_dir)
-                bar.update(1)
-        else:
-            with ProcessPoolExecutor(jobs, initializer=_init_worker, initargs=(dict(kwargs),)) as pool:
-                futs = {pool.submit(_run_one, w, amplitude, heading_deg, run_dir): w for w in todo}
-                for f in as_completed(futs):
-                    results[futs[f]] = f.result()
-                    bar.update(1)
-    bar.close()
-    return [results[w] for w in omegas]

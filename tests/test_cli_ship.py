@@ -75,3 +75,25 @@ def test_bad_input_gives_one_clear_error(coarse_fpso, argv, message, capsys):
     case, _ = coarse_fpso
     assert main(["rao", str(case.path), "--domain", "freq", "--tank", "linear", *argv]) == 2
     assert message in capsys.readouterr().err
+
+
+def test_compare_four_ways(coarse_fpso, tmp_path):
+    """The four curves per filling and seas, the CSV of all of them and the peak table; the
+    time-domain linear points lie on the frequency-domain linear curve."""
+    from hybrid.compare import compare
+
+    case, _ = coarse_fpso
+    grid = {"beam": [0.45, 0.6], "head": [0.5], "cells": (24, 17)}
+    pngs, table = compare(case, fills=[0.56], out=tmp_path, jobs=2, grid=grid, progress=False)
+    assert sorted(p.split("/")[-1] for p in pngs) == ["pitch_head_fill56.png", "roll_beam_fill56.png"]
+    lines = (tmp_path / "curves.csv").read_text().splitlines()
+    assert lines[0] == "seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg"
+    rows = [ln.split(",") for ln in lines[1:]]
+    ways = {(r[0], r[2]) for r in rows}
+    assert ways == {(s, w) for s in ("beam", "head") for w in ("FD frozen", "FD linear", "TD linear", "TD VOF")}
+    fd = {float(r[3]): float(r[4]) for r in rows if r[0] == "beam" and r[2] == "FD linear"}
+    td = {float(r[3]): float(r[4]) for r in rows if r[0] == "beam" and r[2] == "TD linear"}
+    peak = max(fd.values())
+    for w, a in td.items():
+        assert abs(a - fd[round(w, 5)]) < 0.02 * peak, (w, a, fd[round(w, 5)])
+    assert (tmp_path / "peaks.csv").read_text().startswith("seas,dof,fill,way,kind")

@@ -72,20 +72,32 @@ class TankGeometry:
         inertia = (m / 12.0) * np.diag([s.breadth**2 + h**2, s.length**2 + h**2, s.length**2 + s.breadth**2])
         return m, centroid, inertia
 
-    def transverse_map(self):
-        """J (2, 6): (horizontal motion of the plane's point C at the reference height, heel) from
-        the ship's DOFs, for the transverse plane (tank x = ship y, tank y = ship z)."""
-        J = np.zeros((2, 6))
-        J[0, 1], J[0, 5] = 1.0, self.lever[0]
-        J[1, 3] = 1.0
+    def plane_map(self, plane):
+        """J (3, 6): the motion (horizontal, vertical, heel) of the plane's point C from the ship's
+        DOFs, C the point of the tank's centre line in the plane at the reference point's position
+        in that plane. Transverse plane: tank x = ship y, tank y = ship z, heel = roll; longitudinal:
+        tank x = ship x, tank y = ship z, heel = -pitch. The plane's loads (F_h, F_v, M about C) go
+        back to the ship as J^T (F_h, F_v, M)."""
+        dx, dy = self.lever[0], self.lever[1]
+        J = np.zeros((3, 6))
+        if plane == "transverse":                   # C - R = (dx, 0, 0)
+            J[0, 1], J[0, 5] = 1.0, dx
+            J[1, 2], J[1, 4] = 1.0, -dx
+            J[2, 3] = 1.0
+        elif plane == "longitudinal":               # C - R = (0, dy, 0)
+            J[0, 0], J[0, 5] = 1.0, -dy
+            J[1, 2], J[1, 3] = 1.0, dy
+            J[2, 4] = -1.0
+        else:
+            raise ValueError(f"plane must be 'transverse' or 'longitudinal', got {plane!r}")
         return J
 
-    def longitudinal_map(self):
-        """The same for the longitudinal plane (tank x = ship x, tank y = ship z; heel = -pitch)."""
-        J = np.zeros((2, 6))
-        J[0, 0], J[0, 5] = 1.0, -self.lever[1]
-        J[1, 4] = -1.0
-        return J
+    def plane_size(self, plane):
+        """(breadth in the plane, out-of-plane length, horizontal position of C in tank coordinates)."""
+        s = self.spec
+        if plane == "transverse":
+            return s.breadth, s.length, -float(self.lever[1])
+        return s.length, s.breadth, -float(self.lever[0])
 
 
 class RigidTank:
@@ -105,8 +117,9 @@ class RigidTank:
         return {}
 
 
-def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None, dt=None):
-    """The tank models of the case at one filling (one per [[tanks]] entry)."""
+def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None, plane="transverse"):
+    """The tank models of the case at one filling (one per [[tanks]] entry). plane: the VOF
+    section's, transverse for beam seas, longitudinal for head seas."""
     from .linear import LinearTank
 
     if model not in MODELS:
@@ -122,7 +135,7 @@ def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None
         return [LinearTank(gm, g=case.g, modes=modes or opts.modes, damping_ratio=zeta) for gm in geoms]
     from .vof import VofTank
 
-    return [VofTank(gm, g=case.g, cells=tuple(cells or opts.vof_cells)) for gm in geoms]
+    return [VofTank(gm, g=case.g, cells=tuple(cells or opts.vof_cells), plane=plane) for gm in geoms]
 
 
 def ship_for_model(ship, case, fill, model):

@@ -154,8 +154,11 @@ class LinearTank:
         self.geometry = geometry
         s, h, yc = geometry.spec, geometry.depth, geometry.reference_height
         common = dict(depth=h, centre_height=yc, rho=s.liquid_density, g=g, modes=modes, damping_ratio=damping_ratio)
-        self.planes = [(SloshPlane(breadth=s.breadth, width=s.length, **common), geometry.transverse_map()),
-                       (SloshPlane(breadth=s.length, width=s.breadth, **common), geometry.longitudinal_map())]
+        self.planes = []
+        for plane in ("transverse", "longitudinal"):
+            breadth, width, _ = geometry.plane_size(plane)
+            self.planes.append((SloshPlane(breadth=breadth, width=width, **common),
+                                geometry.plane_map(plane)[[0, 2]]))
         self._integrators = None
 
     @property

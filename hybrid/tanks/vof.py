@@ -1,11 +1,12 @@
-"""A tank as a vof2d transverse section driven by the ship (beam seas: sway, heave, roll).
+"""A tank as a vof2d section driven by the ship: transverse (beam seas: sway, heave, roll) or
+longitudinal (head seas: surge, heave, pitch).
 
-The section's plane is the ship's (y, z) plane seen from aft... precisely: tank x = ship y
-(to port), tank y = ship z, and the section's counter-clockwise angle is the ship's roll.
-Its origin O is the centre of the tank bottom; the moment centre is the ship's reference point
-(fixed in the tank), so the returned moment is already about it. Loads per metre times the
-tank length; the frozen contents' load (the same mass, centroid and rigid inertia, taken from
-the section's own initial density field, so its weight cancels to round-off) is subtracted.
+The section's plane and its point C (on the tank's centre line, at the ship's reference point
+in that plane) are those of TankGeometry.plane_map; C is the section's moment centre, so the
+returned moment is about it, and J^T takes the loads to the ship's reference point. Loads per
+metre times the out-of-plane length; the frozen contents' load (the same mass, centroid and
+rigid inertia, taken from the section's own initial density field, so that its weight cancels
+to round-off) is subtracted.
 """
 from __future__ import annotations
 
@@ -24,15 +25,14 @@ def _rot(phi):
 class VofTank:
     kind = "vof"
 
-    def __init__(self, geometry, *, g=9.81, cells=(48, 34), viscosity=1.0e-6, cfl=0.4):
-        self.geometry = geometry
+    def __init__(self, geometry, *, g=9.81, cells=(48, 34), viscosity=1.0e-6, cfl=0.4, plane="transverse"):
+        self.geometry, self.plane, self.g = geometry, plane, g
         s = geometry.spec
-        self.length = s.length
-        # the ship's reference point in tank coordinates
-        self.centre = (-float(geometry.lever[1]), geometry.reference_height)
-        self.tank = Tank(s.breadth, s.height, geometry.depth, cells, liquid=Fluid(s.liquid_density, viscosity),
+        breadth, self.width, xc = geometry.plane_size(plane)
+        self.J = geometry.plane_map(plane)
+        self.centre = (xc, geometry.reference_height)
+        self.tank = Tank(breadth, s.height, geometry.depth, cells, liquid=Fluid(s.liquid_density, viscosity),
                          gas=AIR, g=g, cfl=cfl, moment_centre=self.centre)
-        self.g = g
         t = self.tank
         rho = t.density()
         cell = t.dx * t.dy
@@ -45,15 +45,12 @@ class VofTank:
         self.last = None
 
     def _motion(self, s):
-        """TankMotion of the section from the ship state (linear kinematics of the ship)."""
-        d = self.geometry.lever                     # O - R, ship axes
-        a = s.a
-        ay = a[1] + d[0] * a[5] - d[2] * a[3]
-        az = a[2] + d[1] * a[3] - d[0] * a[4]
-        return TankMotion((float(ay), float(az)), float(s.x[3]), float(s.v[3]), float(a[3]))
+        """TankMotion of the section from the ship state (linear kinematics of the ship at C)."""
+        q, qd, qdd = self.J @ s.x, self.J @ s.v, self.J @ s.a
+        return TankMotion.about_centre((qdd[0], qdd[1]), self.centre, q[2], qd[2], qdd[2])
 
     def _frozen(self, m: TankMotion):
-        """Load (F_y, F_z, M about R) of the frozen contents, inertial (ship) axes, per metre."""
+        """Load (F_h, F_v, M about C) of the frozen contents, inertial axes of the plane, per metre."""
         R = _rot(m.phi)
         rg = R @ self.centroid                       # O -> G, inertial
         a_g = np.asarray(m.a_origin) + m.phi_ddot * np.array([-rg[1], rg[0]]) - m.phi_dot**2 * rg
@@ -63,21 +60,16 @@ class VofTank:
         return f, moment
 
     def advance(self, dt, s0, s1):
-        m0, m1 = self._motion(s0), self._motion(s1)
-        loads = self.tank.advance(dt, m0, m1)
+        m1 = self._motion(s1)
+        loads = self.tank.advance(dt, self._motion(s0), m1)
         f = _rot(m1.phi) @ np.array([loads.force_x, loads.force_y])
         f0, mom0 = self._frozen(m1)
-        df, dm = (f - f0) * self.length, (loads.moment - mom0) * self.length
-        x_lever = self.geometry.lever[0]
-        out = np.zeros(6)
-        out[1], out[2], out[3] = df[0], df[1], dm
-        out[5] = x_lever * df[0]
-        out[4] = -x_lever * df[1]
         self.last = loads
-        return out
+        return self.J.T @ (np.array([f[0] - f0[0], f[1] - f0[1], loads.moment - mom0]) * self.width)
 
     def probes(self):
-        b = self.geometry.spec.breadth
-        e = self.tank.surface_elevation([-0.5 * b + 1e-9, 0.5 * b - 1e-9])
-        # tank x = ship y: x = -b/2 is the starboard wall
-        return {"eta_starboard_m": float(e[0]), "eta_port_m": float(e[1])}
+        L = self.tank.breadth
+        e = self.tank.surface_elevation([-0.5 * L + 1e-9, 0.5 * L - 1e-9])
+        # tank x = ship y (transverse: x = -L/2 is starboard) or ship x (longitudinal: aft)
+        names = ("starboard", "port") if self.plane == "transverse" else ("aft", "fore")
+        return {f"eta_{names[0]}_m": float(e[0]), f"eta_{names[1]}_m": float(e[1])}

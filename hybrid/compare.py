@@ -1,0 +1,100 @@
+"""`hybrid compare`: the RAO of each filling four ways (seed 002 sections III.D-E).
+
+Roll in beam seas and pitch in head seas, each as
+  FD frozen   frequency domain, the liquid frozen (rigid);
+  FD linear   frequency domain with the linear tanks' 6x6 matrices;
+  TD linear   time domain (one regular-wave run per frequency) with the linear modal tanks;
+  TD VOF      time domain with vof2d sections (transverse for beam, longitudinal for head seas).
+Writes per filling and heading a figure with the four curves and the tanks' natural frequencies,
+one CSV of every curve, and a table of peaks and troughs (CSV and printed).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .plots import plot_raos
+from .rao import Setup, frequency_domain, peaks_and_troughs, write_csv
+from .sweep import RunSpec, run_sweep
+from .tanks import build_tanks
+
+WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF")
+QUICK = {"beam": np.round(np.linspace(0.30, 1.00, 11), 4), "head": np.round(np.linspace(0.30, 0.80, 6), 4),
+         "cells": (24, 17)}
+FULL = {"beam": np.round(np.linspace(0.30, 1.20, 31), 4), "head": np.round(np.linspace(0.30, 1.00, 15), 4),
+        "cells": None}
+HEADINGS = (("beam", 90.0, 3, "roll"), ("head", 180.0, 4, "pitch"))
+
+
+def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, amplitude=None, progress=True,
+            headings=("beam", "head"), grid=None):
+    """grid: {"beam": omegas, "head": omegas, "cells": VOF cells or None} in place of QUICK / FULL."""
+    grid = grid or (QUICK if quick else FULL)
+    fills = list(fills or case.fillings)
+    if not fills:
+        raise ValueError("the case has no fillings; give --fill F")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    cells = grid["cells"] or case.tank_model.vof_cells
+    fine = np.round(np.linspace(0.25, 1.2, 191), 5)
+    specs, curves = [], {}
+    for name, heading, dof, _ in HEADINGS:
+        if name not in headings:
+            continue
+        for fill in fills:
+            for model in ("linear", "vof"):
+                specs += [RunSpec(float(w), model, fill, heading, amplitude,
+                                  vof_cells=tuple(cells) if model == "vof" else None) for w in grid[name]]
+            frozen = Setup.build(case, fill=fill, model="rigid")
+            linear = Setup.build(case, fill=fill, model="linear")
+            curves[(name, fill, "FD frozen")] = (fine, frequency_domain(frozen, fine, heading))
+            curves[(name, fill, "FD linear")] = (fine, frequency_domain(linear, fine, heading))
+    results = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
+                        desc="compare (time domain)")
+    for spec, r in zip(specs, results):
+        name = "beam" if spec.heading_deg == 90.0 else "head"
+        way = "TD linear" if spec.model == "linear" else "TD VOF"
+        w, rows = curves.setdefault((name, spec.fill, way), ([], []))
+        w.append(spec.omega)
+        rows.append(np.array(r["rao_real"]) + 1j * np.array(r["rao_imag"]))
+    for k, (w, rows) in list(curves.items()):
+        curves[k] = (np.asarray(w), np.asarray(rows))
+    return write_outputs(case, curves, fills, out, headings)
+
+
+def write_outputs(case, curves, fills, out, headings):
+    lines, table = [], []
+    all_rows = []
+    for name, heading, dof, label in HEADINGS:
+        if name not in headings:
+            continue
+        for fill in fills:
+            sel = {way: curves[(name, fill, way)] for way in WAYS if (name, fill, way) in curves}
+            marks = {}
+            plane = 0 if name == "beam" else 1
+            for tk in build_tanks(case, fill, "linear"):
+                w0 = round(tk.natural_frequencies[plane], 3)
+                marks.setdefault(w0, []).append(tk.geometry.spec.name)
+            marks = [(w0, f"{'/'.join(n)} {w0:.3f}") for w0, n in marks.items()]
+            png = plot_raos(out / f"{label}_{name}_fill{100 * fill:.0f}.png", sel, heading, marks,
+                            f"{case.name}: {label} RAO, {name} seas, filling {100 * fill:.0f} %", dofs=(dof,))
+            lines.append(str(png))
+            for way, (w, r) in sel.items():
+                amp = np.degrees(np.abs(r[:, dof]))
+                for wi, ai, ri in zip(w, amp, r[:, dof]):
+                    all_rows.append([name, fill, way, wi, ai, math.degrees(np.angle(ri))])
+                peaks, troughs = peaks_and_troughs(w, amp)
+                for kind, items in (("peak", peaks), ("trough", troughs)):
+                    for wi, ai in items:
+                        table.append([name, label, fill, way, kind, wi, ai])
+    with open(out / "curves.csv", "w") as f:
+        f.write("seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg\n")
+        for row in all_rows:
+            f.write(f"{row[0]},{row[1]:g},{row[2]},{row[3]:.5g},{row[4]:.6g},{row[5]:.4g}\n")
+    with open(out / "peaks.csv", "w") as f:
+        f.write("seas,dof,fill,way,kind,omega_rad_s,amplitude_deg_per_m\n")
+        for row in table:
+            f.write(f"{row[0]},{row[1]},{row[2]:g},{row[3]},{row[4]},{row[5]:.4f},{row[6]:.4f}\n")
+    return lines, table

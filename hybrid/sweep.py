@@ -1,0 +1,112 @@
+"""Sweeps: sets of independent regular-wave runs (frequencies x fillings x amplitudes x headings x
+tank models), one result file per run, run serially, on local processes, or on a Dask cluster.
+
+A run's result is DIR/runs/<key>.json (RAO and run facts) next to <key>.h5 (time histories),
+the JSON written last and atomically: a run whose JSON exists is done, and a rerun of the sweep
+reads it back instead of running it again. A sweep killed part way therefore loses at most the
+runs that were in flight.
+"""
+from __future__ import annotations
+
+import json
+import os
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    omega: float                     # rad/s
+    model: str = "linear"            # tank model
+    fill: float | None = None
+    heading_deg: float = 90.0
+    amplitude: float | None = None   # m (None: the case's)
+    damping_ratio: float | None = None
+    gamma: float | None = None
+    vof_cells: tuple | None = None
+
+    @property
+    def key(self):
+        parts = [self.model]
+        if self.fill is not None:
+            parts.append(f"fill{100 * self.fill:.0f}")
+        parts.append(f"h{self.heading_deg:.0f}")
+        if self.amplitude is not None:
+            parts.append(f"a{self.amplitude:g}")
+        if self.damping_ratio is not None:
+            parts.append(f"z{self.damping_ratio:g}")
+        if self.gamma is not None:
+            parts.append(f"g{self.gamma:g}")
+        if self.vof_cells is not None:
+            parts.append(f"c{self.vof_cells[0]}x{self.vof_cells[1]}")
+        parts.append(f"w{self.omega:.4f}")
+        return "_".join(parts)
+
+    def setup_key(self):
+        return (self.model, self.fill, self.damping_ratio, self.gamma, self.vof_cells)
+
+
+_setups = {}
+
+
+def run_one(case_path, spec: RunSpec, run_dir):
+    """Run one spec (in whatever process) and write its files; returns the result's JSON dict."""
+    from .case import load_case
+    from .rao import Setup, run_regular
+
+    run_dir = Path(run_dir)
+    ck = (str(case_path),) + spec.setup_key()
+    if ck not in _setups:
+        _setups[ck] = Setup.build(load_case(case_path), fill=spec.fill, model=spec.model,
+                                  damping_ratio=spec.damping_ratio, gamma=spec.gamma, vof_cells=spec.vof_cells)
+    plane = "longitudinal" if abs(spec.heading_deg % 180) < 45 or abs(spec.heading_deg % 180) > 135 else "transverse"
+    res = run_regular(_setups[ck], spec.omega, amplitude=spec.amplitude, heading_deg=spec.heading_deg,
+                      path=run_dir / f"{spec.key}.h5", plane=plane)
+    d = res.to_json()
+    d["spec"] = asdict(spec)
+    tmp = run_dir / f".{spec.key}.json.tmp"
+    tmp.write_text(json.dumps(d))
+    os.replace(tmp, run_dir / f"{spec.key}.json")
+    return d
+
+
+def done(run_dir, spec):
+    p = Path(run_dir) / f"{spec.key}.json"
+    return json.loads(p.read_text()) if p.exists() else None
+
+
+def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, desc="runs"):
+    """All specs' results (JSON dicts) in the order given; finished ones are read back."""
+    from tqdm import tqdm
+
+    run_dir = Path(out) / "runs"
+    run_dir.mkdir(parents=True, exist_ok=True)
+    results = {s: done(run_dir, s) for s in specs}
+    todo = [s for s in specs if results[s] is None]
+    bar = tqdm(total=len(specs), initial=len(specs) - len(todo), desc=desc, unit="run", disable=not progress)
+    try:
+        if not todo:
+            pass
+        elif scheduler is not None:
+            from dask.distributed import Client, as_completed as dask_completed
+
+            client = scheduler if hasattr(scheduler, "submit") else Client(scheduler)
+            futs = {client.submit(run_one, str(case_path), s, str(run_dir), pure=False, key=f"run-{s.key}"): s
+                    for s in todo}
+            for f in dask_completed(list(futs)):
+                results[futs[f]] = f.result()
+                bar.update(1)
+        elif jobs <= 1:
+            for s in todo:
+                results[s] = run_one(str(case_path), s, run_dir)
+                bar.update(1)
+        else:
+            with ProcessPoolExecutor(jobs) as pool:
+                futs = {pool.submit(run_one, str(case_path), s, str(run_dir)): s for s in todo}
+                for f in as_completed(futs):
+                    results[futs[f]] = f.result()
+                    bar.update(1)
+    finally:
+        bar.close()
+    return [results[s] for s in specs]
