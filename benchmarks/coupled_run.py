@@ -15,7 +15,7 @@ import math
 import time
 from pathlib import Path
 
-import numpy as np
+
 
 from hybrid.case import load_case
 from hybrid.rao import Setup, window_fits

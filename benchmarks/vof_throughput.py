@@ -44,6 +44,9 @@ def main():
     run("sway tank", Tank(1.0, 0.7, 0.35, cells=(100, 70)), lambda t: sway(t, 0.005, 0.95 * w1), a.duration, 0.01)
     run("FPSO tank section", Tank(46.92, 32.23, 0.37 * 32.23, cells=(190, 130)),
         lambda t: roll(t, np.radians(2.0), 0.6), a.fpso_duration, 0.1)
+    for cells in ((48, 34), (24, 17)):          # the grids of coupled runs (hybrid compare, --quick)
+        run("FPSO tank section", Tank(46.92, 32.23, 0.37 * 32.23, cells=cells),
+            lambda t: roll(t, np.radians(2.0), 0.6), 10 * a.fpso_duration, 0.1)
 
 
 if __name__ == "__main__":

@@ -16,15 +16,19 @@ from pathlib import Path
 import numpy as np
 
 from .plots import plot_raos
-from .rao import Setup, frequency_domain, peaks_and_troughs, write_csv
+from .rao import Setup, frequency_domain, peaks_and_troughs
 from .sweep import RunSpec, run_sweep
 from .tanks import build_tanks
 
 WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF")
+# "vof_beam" / "vof_head": the VOF runs' frequencies where they differ from the linear ones';
+# "vof_max_duration": their longest run (s): an undamped VOF tank near a coupled resonance does
+# not settle to 1 % (reported), and it is where the time goes
 QUICK = {"beam": np.round(np.linspace(0.30, 1.00, 11), 4), "head": np.round(np.linspace(0.30, 0.80, 6), 4),
-         "cells": (24, 17)}
+         "vof_beam": (0.37, 0.44, 0.51, 0.58, 0.72, 0.86), "vof_head": (0.4, 0.6), "cells": (24, 17),
+         "vof_max_duration": 500.0}
 FULL = {"beam": np.round(np.linspace(0.30, 1.20, 31), 4), "head": np.round(np.linspace(0.30, 1.00, 15), 4),
-        "cells": None}
+        "cells": None, "vof_max_duration": None}
 HEADINGS = (("beam", 90.0, 3, "roll"), ("head", 180.0, 4, "pitch"))
 
 
@@ -44,9 +48,10 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
         if name not in headings:
             continue
         for fill in fills:
-            for model in ("linear", "vof"):
-                specs += [RunSpec(float(w), model, fill, heading, amplitude,
-                                  vof_cells=tuple(cells) if model == "vof" else None) for w in grid[name]]
+            specs += [RunSpec(float(w), "linear", fill, heading, amplitude) for w in grid[name]]
+            specs += [RunSpec(float(w), "vof", fill, heading, amplitude, vof_cells=tuple(cells),
+                              max_duration=grid.get("vof_max_duration"))
+                      for w in grid.get(f"vof_{name}", grid[name])]
             frozen = Setup.build(case, fill=fill, model="rigid")
             linear = Setup.build(case, fill=fill, model="linear")
             curves[(name, fill, "FD frozen")] = (fine, frequency_domain(frozen, fine, heading))

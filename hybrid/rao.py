@@ -115,15 +115,9 @@ class RegularResult:
                 "rao_real": self.rao.real.tolist(), "rao_imag": self.rao.imag.tolist(), "settled": self.settled,
                 "window_change": self.change, "duration_s": self.duration, "wall_time_s": self.wall_time}
 
-    @classmethod
-    def from_json(cls, d):
-        return cls(d["omega_rad_s"], d["amplitude_m"], d["heading_deg"],
-                   np.array(d["rao_real"]) + 1j * np.array(d["rao_imag"]), d["settled"], d["window_change"],
-                   d["duration_s"], d["wall_time_s"])
-
 
 def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None,
-                plane="transverse"):
+                plane="transverse", max_duration=None):
     """One regular-wave run, extended until the Fourier amplitudes have settled. plane: of the VOF
     tank sections (transverse for beam seas, longitudinal for head seas)."""
     sim = setup.case.simulation
@@ -137,7 +131,8 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
               "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill}
     rec = RunRecorder(path, [tk.geometry.spec.name for tk in tanks], names, inputs)
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec)
-    duration = sim.ramp_periods * T + max(20 * T, 150.0)
+    max_duration = sim.max_duration if max_duration is None else max_duration
+    duration = min(sim.ramp_periods * T + max(20 * T, 150.0), max_duration)
     settled, change = False, math.inf
     while True:
         h = run.run(duration, progress)
@@ -147,9 +142,9 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
         if change <= tol:
             settled = True
             break
-        if duration >= sim.max_duration:
+        if duration >= max_duration:
             break
-        duration = min(duration + 2 * sim.fit_periods * T, sim.max_duration)
+        duration = min(duration + 2 * sim.fit_periods * T, max_duration)
     rao = x_last / amplitude
     rec.flush(complete=True, settled=settled, window_change=change, wall_time_s=run.wall_time,
               rao_real=rao.real, rao_imag=rao.imag)
@@ -198,3 +193,67 @@ def write_csv(path, header, rows):
         f.write(",".join(header) + "\n")
         for row in rows:
             f.write(",".join(f"{v:.8g}" for v in row) + "\n")
+
+
+@dataclass
+class IrregularResult:
+    omega: np.ndarray              # rad/s
+    rao: np.ndarray                # (n, 6) complex, exp(+i w t), per metre (rad/m for rotations)
+    coherence: np.ndarray          # (n, 6)
+    spectrum: np.ndarray           # S_eta_eta (m^2 s / rad) of the record
+    duration: float
+    wall_time: float
+    history: dict | None = None
+
+
+def cross_spectral_rao(t, eta, x, *, segment=None, overlap=0.5, window="hann"):
+    """H(w) = S_eta_x / S_eta_eta (Welch) and the coherence |S_eta_x|^2 / (S_eta_eta S_xx), on
+    one-sided frequencies in rad/s. eta (n,), x (n, k). For a periodic sea give its period as the
+    segment, window "boxcar" and overlap 0: every bin is then a harmonic, without leakage."""
+    from scipy.signal import csd, welch
+
+    dt = float(t[1] - t[0])
+    nper = int(round(segment / dt)) if segment else min(len(t), 4096)
+    kw = dict(fs=1.0 / dt, nperseg=nper, noverlap=int(overlap * nper), window=window, axis=0)
+    f, s_ee = welch(eta, **kw)
+    _, s_xx = welch(x, **kw)
+    # scipy's csd(a, b) averages conj(A) B: with numpy's FFT sign, B / A is the exp(+i w t) transfer
+    _, s_ex = csd(eta[:, None], x, **kw)
+    h = s_ex / s_ee[:, None]
+    coh = np.abs(s_ex) ** 2 / (s_ee[:, None] * s_xx)
+    w = 2 * np.pi * f
+    return w, h, coh, s_ee / (2 * np.pi)
+
+
+def run_irregular(setup: Setup, *, hs, tp=10.0, gamma=3.3, heading_deg=90.0, duration=3600.0, seed=1,
+                  segment=None, path=None, progress=None, plane="transverse", dt=None, components=1000,
+                  spectrum="jonswap", band=None, period=None):
+    """One long irregular-sea run and its cross-spectral RAO (the first 10 % of the record, and at
+    least 200 s, are dropped as the start-up transient). period: a periodic sea of that period
+    (a multiple of dt), analysed over its last whole periods without leakage."""
+    from .waves import IrregularWave
+
+    dt = dt or setup.case.simulation.max_dt
+    wave = IrregularWave(hs, tp, gamma, heading_deg, seed=seed, components=components, ramp_time=50.0,
+                         spectrum=spectrum, band=band, period=period).bind(setup.ship.database)
+    tanks = setup.tanks(plane)
+    names = [f"{tk.geometry.spec.name}_{k}" for tk in tanks for k in tk.probes()]
+    rec = RunRecorder(path, [tk.geometry.spec.name for tk in tanks], names,
+                      {"hs_m": hs, "tp_s": tp, "gamma": gamma, "heading_deg": heading_deg, "seed": seed, "dt_s": dt,
+                       "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill})
+    run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
+    h = run.run(duration, progress)
+    start = max(0.1 * duration, 200.0)
+    if period:
+        n_per = int((h["t"][-1] - start) // period)
+        if n_per < 1:
+            raise ValueError(f"duration {duration} s leaves no whole period of {period} s after {start:.0f} s")
+        keep = h["t"] > h["t"][-1] - n_per * period + 0.5 * dt
+        w, rao, coh, see = cross_spectral_rao(h["t"][keep], h["eta"][keep], h["x"][keep], segment=period,
+                                              overlap=0.0, window="boxcar")
+    else:
+        keep = h["t"] >= start
+        seg = segment or min(1024.0, 0.25 * (duration - start))
+        w, rao, coh, see = cross_spectral_rao(h["t"][keep], h["eta"][keep], h["x"][keep], segment=seg)
+    rec.flush(complete=True, wall_time_s=run.wall_time)
+    return IrregularResult(w, rao, coh, see, duration, run.wall_time, h)

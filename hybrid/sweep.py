@@ -25,6 +25,7 @@ class RunSpec:
     damping_ratio: float | None = None
     gamma: float | None = None
     vof_cells: tuple | None = None
+    max_duration: float | None = None   # s (None: the case's)
 
     @property
     def key(self):
@@ -40,6 +41,8 @@ class RunSpec:
             parts.append(f"g{self.gamma:g}")
         if self.vof_cells is not None:
             parts.append(f"c{self.vof_cells[0]}x{self.vof_cells[1]}")
+        if self.max_duration is not None:
+            parts.append(f"t{self.max_duration:g}")
         parts.append(f"w{self.omega:.4f}")
         return "_".join(parts)
 
@@ -62,7 +65,7 @@ def run_one(case_path, spec: RunSpec, run_dir):
                                   damping_ratio=spec.damping_ratio, gamma=spec.gamma, vof_cells=spec.vof_cells)
     plane = "longitudinal" if abs(spec.heading_deg % 180) < 45 or abs(spec.heading_deg % 180) > 135 else "transverse"
     res = run_regular(_setups[ck], spec.omega, amplitude=spec.amplitude, heading_deg=spec.heading_deg,
-                      path=run_dir / f"{spec.key}.h5", plane=plane)
+                      path=run_dir / f"{spec.key}.h5", plane=plane, max_duration=spec.max_duration)
     d = res.to_json()
     d["spec"] = asdict(spec)
     tmp = run_dir / f".{spec.key}.json.tmp"

@@ -65,9 +65,11 @@ def jonswap(omega, hs, tp, gamma=3.3):
 
 @dataclass
 class IrregularWave:
-    """Long-crested JONSWAP sea by superposition of n components with random phases (seeded, so
-    a run is reproducible), frequencies spread inside the database range with a random offset
-    within each bin so the record does not repeat within n / (bin width) seconds."""
+    """Long-crested sea by superposition of n components with random phases (seeded, so a run is
+    reproducible), frequencies spread inside the database range (or `band`) with a random offset
+    within each bin so the record does not repeat within 2 pi / (bin width) seconds.
+    spectrum "jonswap" (hs, tp, gamma) or "white": a flat spectrum over `band` (rad/s) with
+    significant height hs, for a one-run RAO that is equally well determined at every frequency."""
     hs: float
     tp: float
     gamma: float
@@ -75,15 +77,34 @@ class IrregularWave:
     seed: int = 1
     components: int = 200
     ramp_time: float = 0.0
+    spectrum: str = "jonswap"
+    band: tuple | None = None
+    period: float | None = None      # s: components on the harmonics of this period (a periodic
+                                     # random-phase multisine, for leakage-free one-run RAOs)
 
     def bind(self, db):
         rng = np.random.default_rng(self.seed)
-        lo, hi = db.omega[0], db.omega[-1]
-        edges = np.linspace(lo, hi, self.components + 1)
-        dw = edges[1] - edges[0]
-        self.omegas = edges[:-1] + dw * rng.uniform(0.05, 0.95, self.components)
-        self.amplitudes = np.sqrt(2.0 * jonswap(self.omegas, self.hs, self.tp, self.gamma) * dw)
-        self.phases = rng.uniform(0.0, 2.0 * np.pi, self.components)
+        lo, hi = self.band or (db.omega[0], db.omega[-1])
+        if not (db.omega[0] <= lo < hi <= db.omega[-1]):
+            raise ValueError(f"wave band {lo}-{hi} rad/s must lie inside the database's "
+                             f"{db.omega[0]:.3g}-{db.omega[-1]:.3g} rad/s")
+        if self.period:
+            dw = 2 * np.pi / self.period
+            self.omegas = dw * np.arange(math.ceil(lo / dw), math.floor(hi / dw) + 1)
+            rng.uniform(size=self.omegas.size)            # keep the phase draw independent of the grid
+        else:
+            edges = np.linspace(lo, hi, self.components + 1)
+            dw = edges[1] - edges[0]
+            self.omegas = edges[:-1] + dw * rng.uniform(0.05, 0.95, self.components)
+        n = self.omegas.size
+        if self.spectrum == "white":
+            s = np.full(n, self.hs**2 / 16.0 / (hi - lo))
+        elif self.spectrum == "jonswap":
+            s = jonswap(self.omegas, self.hs, self.tp, self.gamma)
+        else:
+            raise ValueError(f"spectrum must be 'jonswap' or 'white', got {self.spectrum!r}")
+        self.amplitudes = np.sqrt(2.0 * s * dw)
+        self.phases = rng.uniform(0.0, 2.0 * np.pi, n)
         self._c = self.amplitudes * np.exp(1j * self.phases)
         self._f = self._c[:, None] * excitation(db, self.omegas, self.heading_deg)
         return self

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from hybrid.rao import Setup, frequency_domain, harmonic_fit, run_regular, window_fits
+from hybrid.rao import Setup, frequency_domain, run_regular, window_fits
 from hybrid.ship import Ship
 from hybrid.simulate import CoupledRun
 from hybrid.tanks import TankGeometry
@@ -103,6 +103,7 @@ def test_rigid_liquid_equals_liquid_counted_as_cargo(coarse_fpso):
 
 
 from hybrid import frequency  # noqa: E402
+from hybrid.coefficients import radiation_coefficients  # noqa: E402
 
 
 def test_roll_free_decay_period_and_energy(coarse_fpso):
@@ -112,9 +113,8 @@ def test_roll_free_decay_period_and_energy(coarse_fpso):
     setup = Setup.build(case, model="none", fill=0.18, gamma=0.0, db=db)
     ship = setup.ship
     w = np.linspace(0.35, 0.7, 3501)
-    fd = frequency.response(ship, w, 90.0)
-    # the undamped natural frequency: where the real part of the roll impedance vanishes
-    a, b = __import__("hybrid.coefficients", fromlist=["x"]).radiation_coefficients(db, w)
+    # the undamped natural frequency: where the sway-roll impedance without damping is singular
+    a, _ = radiation_coefficients(db, w)
     m = ship.mass_matrix
     z = [(-wi**2 * (m + ai) + ship.stiffness)[np.ix_([1, 3], [1, 3])] for wi, ai in zip(w, a)]
     det = np.array([np.linalg.det(zi) for zi in z])
@@ -178,3 +178,30 @@ def test_liquid_given_apart_is_added_as_cargo(coarse_fpso):
         gain += m * case.g * (case.reference_point[2] - (c[2] + case.reference_point[2]))
     assert abs((with_liquid.stiffness[3, 3] - bare.stiffness[3, 3]) / gain - 1.0) < 1e-12
     assert gain > 0.005 * bare.stiffness[3, 3]      # 1.2 % at 56 % (the liquid sits 0.5 m below G)
+
+
+def test_one_irregular_run_gives_the_rao_of_the_regular_sweep(coarse_fpso):
+    """A white-noise sea (0.2-1.2 rad/s, Hs 2 m) as a periodic random-phase multisine of period
+    409.6 s, run 300 s + 4 periods with the linear tanks at 37 %: the cross-spectral RAO within
+    5 % of the peak of the regular-wave sweep wherever the coherence exceeds 0.9 (the regular sweep
+    is the frequency domain's to 0.4 %, checked above; three regular runs are checked directly
+    too). The same record as a non-periodic sea, Welch with Hann windows of 675 s over 2,700 s,
+    came to 3.9-5.7 % of the peak depending on the seed: leakage at the sharp coupled peaks."""
+    from hybrid.rao import run_irregular
+
+    case, db = coarse_fpso
+    setup = Setup.build(case, fill=0.37, model="linear", gamma=0.10, db=db)
+    r = run_irregular(setup, hs=2.0, spectrum="white", band=(0.2, 1.2), duration=300.0 + 4 * 409.6, seed=4,
+                      period=409.6)
+    sel = (r.omega > 0.3) & (r.omega < 1.2)
+    w = r.omega[sel]
+    fd = frequency_domain(setup, w)
+    for i in BEAM:
+        good = r.coherence[sel, i] > 0.9
+        assert good.sum() > 0.8 * good.size
+        err = np.abs(r.rao[sel, i] - fd[:, i])[good].max() / np.abs(fd[:, i]).max()
+        assert err < 0.05, (i, err)
+    for wr in (0.45, 0.6, 0.8):
+        reg = run_regular(setup, wr).rao[3]
+        est = np.interp(wr, w, r.rao[sel, 3].real) + 1j * np.interp(wr, w, r.rao[sel, 3].imag)
+        assert abs(est - reg) < 0.05 * np.abs(fd[:, 3]).max()

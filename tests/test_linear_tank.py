@@ -8,7 +8,7 @@ import pytest
 from hybrid.case import TankSpec, load_case
 from hybrid.ship import ShipState
 from hybrid.tanks import TankGeometry, build_tanks
-from hybrid.tanks.linear import LinearTank, ModalIntegrator, SloshPlane
+from hybrid.tanks.linear import LinearTank, SloshPlane
 from vof2d.linear import roll_moment, sway_response
 
 ROOT = Path(__file__).parents[1]

@@ -1,5 +1,4 @@
 """Sweeps: one file per run, resume without redoing, on processes and on a Dask LocalCluster."""
-import json
 import threading
 import time
 

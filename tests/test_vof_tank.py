@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from vof2d import Fluid, Tank, TankMotion
+from vof2d.checks import forced_response
 from vof2d.linear import roll_moment, roll_response, sway_response
 
 
@@ -135,49 +136,8 @@ def test_bad_input_is_named():
         Tank(1.0, 0.7, 0.3, cells=(8, 6)).advance(float("nan"), TankMotion())
 
 
-def _ramped(amp, w, ramp):
-    """x(t) = amp r(t) sin(wt) with r a smoothstep from 0 to 1 over `ramp` s: (x, x', x'')."""
-    def f(tt):
-        s = min(tt / ramp, 1.0)
-        r = s * s * (3 - 2 * s)
-        dr = 6 * s * (1 - s) / ramp if tt < ramp else 0.0
-        ddr = (6 - 12 * s) / ramp**2 if tt < ramp else 0.0
-        sn, cs = np.sin(w * tt), np.cos(w * tt)
-        return amp * r * sn, amp * (dr * sn + r * w * cs), amp * (ddr * sn + 2 * dr * w * cs - r * w * w * sn)
-    return f
-
-
-def _forced(n, ratio, motion_of, amp, b=1.0, h=0.35, height=0.7, periods=10, moment_centre=(0.0, 0.0),
-            signal="force_x"):
-    """Run a tank under motion_of(x, x', x'') (x the ramped harmonic), return least-squares phasors
-    (exp(+i w t)) of the left-wall elevation and the force, the free modes 1 and 3 fitted away."""
-    k = np.pi / b
-    w1 = np.sqrt(9.81 * k * np.tanh(k * h))
-    w3 = np.sqrt(9.81 * 3 * k * np.tanh(3 * k * h))
-    w = ratio * w1
-    period = 2 * np.pi / w
-    ramp = 2 * period
-    x = _ramped(amp, w, ramp)
-    t = Tank(b, height, h, cells=(n, int(round(n * height / b))), moment_centre=moment_centre)
-    dt = period / 40
-    ts, eta, fx = [], [], []
-    for _ in range(periods * 40):
-        loads = t.advance(dt, motion_of(*x(t.t)), motion_of(*x(t.t + dt)))
-        ts.append(t.t)
-        eta.append(t.surface_elevation(-b / 2 + t.dx / 2)[0])
-        fx.append(getattr(loads, signal))
-    ts, eta, fx = map(np.array, (ts, eta, fx))
-    sel = ts > ramp + 2 * period
-    basis = np.column_stack([f(wk * ts) for wk in (w, w1, w3) for f in (np.sin, np.cos)])[sel]
-
-    def phasor(y):
-        c, *_ = np.linalg.lstsq(basis, y[sel], rcond=None)
-        return c[1] - 1j * c[0]
-    return phasor(eta), phasor(fx), w
-
-
 def _forced_sway(n, ratio, b=1.0, h=0.35, height=0.7, amp=0.002):
-    eta, force, w = _forced(n, ratio, lambda x, xd, xdd: TankMotion(a_origin=(xdd, 0.0)), amp, b, h, height)
+    eta, force, w = forced_response(n, ratio, lambda x, xd, xdd: TankMotion(a_origin=(xdd, 0.0)), amp, b, h, height)
     lin = sway_response(b, h, amp, w, rigid_mass=1000.0 * b * h + 1.0 * b * (height - h))
     return eta, force, lin, 1000.0 * b * h * amp * w**2
 
@@ -239,7 +199,7 @@ def test_forced_roll_against_linear_theory(n, ratio):
     and the moment about the roll centre against the linear modal solution with the
     Stokes-Joukowski potential (vof2d.linear; its static limit holds rho g (L^3/12) phi)."""
     yc, amp = 0.2, 0.004
-    eta, moment, w = _forced(n, ratio, lambda p, pd, pdd: TankMotion.about_centre((0.0, 0.0), (0.0, yc), p, pd, pdd),
+    eta, moment, w = forced_response(n, ratio, lambda p, pd, pdd: TankMotion.about_centre((0.0, 0.0), (0.0, yc), p, pd, pdd),
                              amp, moment_centre=(0.0, yc), signal="moment")
     lin_eta = roll_response(1.0, 0.35, amp, w, yc)["eta_left"]
     lin_m = roll_moment(1.0, 0.35, 0.7, amp, w, yc)["moment"]

@@ -78,3 +78,29 @@ def test_regular_wave_rejects_bad_input():
         RegularWave(1.0, 0.5, 45.0, 10.0).bind(small_db())
     with pytest.raises(ValueError, match="outside the database"):
         RegularWave(1.0, 3.0, 90.0, 10.0).bind(small_db())
+
+
+def test_cross_spectral_rao_recovers_a_known_filter():
+    """A linear filter applied to noise: H = S_eta_x / S_eta_eta gives its transfer function in the
+    project's exp(+i w t) convention (a pure delay tau is exp(-i w tau))."""
+    from scipy.signal import lfilter
+
+    from hybrid.rao import cross_spectral_rao
+
+    rng = np.random.default_rng(3)
+    dt = 0.1
+    eta = rng.standard_normal(200_000)
+    delay = 7                                          # samples
+    x = np.zeros((eta.size, 2))
+    x[delay:, 0] = 2.0 * eta[:-delay]
+    b, a = [0.2], [1.0, -0.8]                          # first-order low pass
+    x[:, 1] = lfilter(b, a, eta)
+    t = np.arange(eta.size) * dt
+    w, h, coh, _ = cross_spectral_rao(t, eta, x, segment=102.4)
+    sel = (w > 0.2) & (w < 25.0)
+    expected0 = 2.0 * np.exp(-1j * w[sel] * delay * dt)
+    z = np.exp(1j * w[sel] * dt)
+    expected1 = 0.2 / (1 - 0.8 / z)
+    assert np.max(np.abs(h[sel, 0] - expected0)) < 0.02 * 2.0
+    assert np.max(np.abs(h[sel, 1] - expected1)) < 0.05 * np.abs(expected1).max()
+    assert np.min(coh[sel, 1]) > 0.95

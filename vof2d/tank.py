@@ -5,11 +5,12 @@ One sub-step:
   2. momentum transported by the mass fluxes made of them (vof2d.momentum);
   3. viscous stresses, the rotational body forces (vof2d.frame) and the uniform one as a
      well-balanced interface force (vof2d.gravity), explicit;
-  4. projection with the variable-density operator div((1/rho) grad p), sparse LU: the new
-     velocity is divergence-free to round-off, so step 1 conserves volume exactly.
+  4. projection with the variable-density operator div((1/rho) grad p), solved directly
+     (vof2d.poisson: banded Cholesky, or sparse LU on wide grids): the new velocity is
+     divergence-free to round-off, so step 1 conserves volume exactly.
      (Dodd & Ferrante's constant-coefficient split with an exact DCT solve was tried first:
      at 1000:1 its error is (rho_l/rho_g)(h w)^2, 55 % on the first sloshing frequency at 50
-     cells, blow-up at 100. The LU is 75 % of the run time: a multigrid solve is the next step.)
+     cells, blow-up at 100.)
 Sub-steps are chosen inside the caller's step by the CFL, viscous and body-force limits.
 """
 from __future__ import annotations
@@ -24,6 +25,7 @@ from .frame import TankMotion
 from .gravity import interface_force, mean_interface_potential
 from .loads import Loads, _extrapolate, momenta, substep_loads
 from .plic import reconstruct
+from .poisson import PressureSolver
 from .momentum import transport_momentum, viscous_forces
 
 
@@ -35,6 +37,18 @@ class Fluid:
 
 WATER = Fluid(1000.0, 1.0e-6)
 AIR = Fluid(1.0, 1.48e-5)
+
+
+_blas = None
+
+
+def _single_thread_blas():
+    global _blas
+    if _blas is None:
+        from threadpoolctl import ThreadpoolController
+
+        _blas = ThreadpoolController()
+    return _blas.limit(limits=1, user_api="blas")
 
 
 class TankError(RuntimeError):
@@ -52,7 +66,7 @@ class Tank:
 
     def __init__(self, breadth, height, fill_depth, cells=(100, 70), liquid=WATER, gas=AIR, *,
                  g=9.81, cfl=0.4, max_substep=None, initial_surface=None, moment_centre=(0.0, 0.0),
-                 initial_motion=None, walls="no-slip"):
+                 initial_motion=None, walls="no-slip", poisson="auto"):
         for name, val in (("breadth", breadth), ("height", height), ("fill_depth", fill_depth)):
             if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
                 raise ValueError(f"tank {name} must be a finite number > 0 m (got {val!r})")
@@ -90,6 +104,7 @@ class Tank:
         self.t = 0.0
         self.steps = 0
         self.volume0 = self.vof.volume()
+        self._poisson = PressureSolver(n0, n1, poisson)
         # work arrays
         self._us = np.zeros_like(self.u)
         self._vs = np.zeros_like(self.v)
@@ -197,43 +212,16 @@ class Tank:
         self._project(us, vs, ru, rv, h)
 
     def _project(self, us, vs, ru, rv, h):
-        """div((1/rho) grad p) = div(u*)/h with the variable-coefficient operator: sparse LU and one
-        step of iterative refinement, so the corrected velocity is divergence-free to round-off
-        (what the VOF advection needs to conserve volume exactly)."""
-        from scipy.sparse import coo_matrix
-        from scipy.sparse.linalg import splu
-
-        n0, n1, dx, dy = self.n0, self.n1, self.dx, self.dy
-        idx = np.arange(n0 * n1).reshape(n0, n1)
-        rows, cols, vals = [], [], []
-        diag = np.zeros((n0, n1))
-        bu = 1.0 / ru[1:-1] / dx**2              # (n0 - 1, n1) interior x-faces
-        bv = 1.0 / rv[:, 1:-1] / dy**2
-        for a, b, w in ((idx[:-1], idx[1:], bu), (idx[:, :-1], idx[:, 1:], bv)):
-            rows += [a.ravel(), b.ravel()]
-            cols += [b.ravel(), a.ravel()]
-            vals += [w.ravel(), w.ravel()]
-        diag[:-1] -= bu
-        diag[1:] -= bu
-        diag[:, :-1] -= bv
-        diag[:, 1:] -= bv
-        rows.append(idx.ravel())
-        cols.append(idx.ravel())
-        vals.append(diag.ravel())
-        r, cc, vv = np.concatenate(rows), np.concatenate(cols), np.concatenate(vals)
-        # pin the constant mode: one equation becomes p_k = 0. Cell k then takes the round-off of
-        # the whole system in its divergence; k is the emptiest cell, whose indicator c_c is 0 in
-        # the VOF split, so that round-off moves no liquid.
+        """div((1/rho) grad p) = div(u*)/h with the variable-coefficient operator, solved directly
+        (vof2d.poisson), so the corrected velocity is divergence-free to round-off (what the VOF
+        advection needs to conserve volume exactly)."""
+        # pin the constant mode in the emptiest cell k: k then takes the round-off of the whole
+        # system in its divergence, and its indicator c_c is 0 in the VOF split, so that
+        # round-off moves no liquid
         k = int(np.argmin(self.vof.c))
-        keep = r != k
-        r, cc, vv = np.concatenate([r[keep], [k]]), np.concatenate([cc[keep], [k]]), np.concatenate([vv[keep], [1.0]])
-        a = coo_matrix((vv, (r, cc)), shape=(n0 * n1, n0 * n1)).tocsc()
-        rhs = (self._div(us, vs) / h).ravel()
-        rhs[k] = 0.0
-        lu = splu(a, permc_spec="MMD_AT_PLUS_A")     # minimum degree on A + A^T: 30 % faster than COLAMD here
-        p = lu.solve(rhs)
-        p += lu.solve(rhs - a @ p)
-        p = p.reshape(n0, n1)
+        bu = 1.0 / ru[1:-1] / self.dx**2
+        bv = 1.0 / rv[:, 1:-1] / self.dy**2
+        p = self._poisson.solve(bu, bv, self._div(us, vs) / h, k)
         p -= p.mean()
         gxp, gyp = self._grad(p)
         self.u = us - h * gxp / ru
@@ -254,6 +242,12 @@ class Tank:
         """Advance by dt (s) under the tank's motion (held, or blended linearly to motion_end)."""
         if not (dt > 0 and math.isfinite(dt)):
             raise ValueError(f"dt must be a finite number > 0 s (got {dt})")
+        # the sub-step's linear algebra is small: BLAS threads cost more than they give
+        # (banded Cholesky of a 24 x 17 tank: 0.65 ms with two OpenBLAS threads, 0.12 ms with one)
+        with _single_thread_blas():
+            return self._advance(dt, motion, motion_end)
+
+    def _advance(self, dt, motion, motion_end):
         end = self.t + dt
         backup = (self.vof.c.copy(), self.u.copy(), self.v.copy(), self.p.copy(), self.t, self.steps,
                   self.vof.steps)

@@ -1,0 +1,131 @@
+"""The pressure Poisson equation div((1/rho) grad p) = s on the MAC grid, walls impermeable.
+
+-A (A the operator) is symmetric positive semi-definite, its null space the constants; the
+constant is fixed by p = 0 in one cell k (row and column k replaced by the identity, which
+keeps the matrix symmetric: with p_k = 0 the column's terms vanish anyway). Solved directly,
+to round-off after one step of iterative refinement, so that the corrected velocity is
+divergence-free to round-off, which the VOF advection needs to conserve volume exactly:
+
+- banded Cholesky (LAPACK pbtrf through scipy) with the cells numbered along the shorter side,
+  bandwidth b = min(n0, n1): N b^2 operations, no fill-in to find. Fastest for the tank grids
+  of a coupled run (24 x 17 to about 100 x 70);
+- sparse LU (SuperLU, minimum degree on A + A^T) for wide grids, where the band is wasteful.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import cho_solve_banded, cholesky_banded
+
+# Largest shorter side solved banded. Single-threaded the band is the faster up to 190 x 130
+# (67 vs 80 ms) and 100 x 70 (10 vs 17 ms), 6x at 24 x 17; it is kept to the coupled runs' grids
+# because the forced-roll check at 100 x 70 and 1.5 w1 moves from -2.8 % (LU) to +6.2 % (band)
+# in the wall-column elevation although the two pressure gradients agree to 3e-10 at every
+# sub-step: that check is sensitive to grid-scale round-off (an open defect of the VOF, not of
+# either solve).
+BANDED_MAX = 64
+
+
+def apply(p, bu, bv):
+    """A p with bu (n0-1, n1), bv (n0, n1-1) the interior face coefficients 1 / (rho h^2)."""
+    out = np.zeros_like(p)
+    fx = bu * (p[1:] - p[:-1])
+    fy = bv * (p[:, 1:] - p[:, :-1])
+    out[:-1] += fx
+    out[1:] -= fx
+    out[:, :-1] += fy
+    out[:, 1:] -= fy
+    return out
+
+
+def _banded(bu, bv, k):
+    """Upper band storage of -A (pinned at flat cell k), numbering i * n1 + j (j fastest)."""
+    n0, n1 = bv.shape[0], bu.shape[1]
+    N = n0 * n1
+    ab = np.zeros((n1 + 1, N))
+    diag = np.zeros((n0, n1))
+    diag[:-1] += bu
+    diag[1:] += bu
+    diag[:, :-1] += bv
+    diag[:, 1:] += bv
+    # neighbour j-1 -> j (offset 1): ab[n1 - 1, m] = a[m - 1, m]
+    up1 = np.zeros((n0, n1))
+    up1[:, 1:] = -bv
+    # neighbour i-1 -> i (offset n1): ab[0, m] = a[m - n1, m]
+    upn = np.zeros((n0, n1))
+    upn[1:] = -bu
+    d, u1, un = diag.ravel(), up1.ravel(), upn.ravel()
+    scale = float(np.mean(d))
+    d[k] = scale
+    u1[k] = 0.0
+    if k + 1 < N:
+        u1[k + 1] = 0.0
+    un[k] = 0.0
+    if k + n1 < N:
+        un[k + n1] = 0.0
+    ab[n1] = d
+    ab[n1 - 1] = u1
+    ab[0] = un
+    return ab
+
+
+class PressureSolver:
+    """solve(bu, bv, rhs, k) -> p with A p = rhs, p_k = 0 (rhs_k is ignored)."""
+
+    def __init__(self, n0, n1, method="auto"):
+        if method == "auto":
+            method = "banded" if min(n0, n1) <= BANDED_MAX else "lu"
+        if method not in ("banded", "lu"):
+            raise ValueError(f"method must be 'auto', 'banded' or 'lu', got {method!r}")
+        self.method, self.n0, self.n1 = method, n0, n1
+        self.transpose = n1 > n0           # number along the shorter side
+
+    def solve(self, bu, bv, rhs, k):
+        if self.method == "lu":
+            return self._lu(bu, bv, rhs, k)
+        if self.transpose:
+            kt = (k % self.n1) * self.n0 + k // self.n1
+            return self._band(bv.T, bu.T, rhs.T, kt).T
+        return self._band(bu, bv, rhs, k)
+
+    def _band(self, bu, bv, rhs, k):
+        shape = rhs.shape
+        c = cholesky_banded(_banded(bu, bv, k), lower=False, check_finite=False)
+        b = -rhs.ravel().copy()
+        b[k] = 0.0
+        p = cho_solve_banded((c, False), b, check_finite=False)
+        p[k] = 0.0
+        r = b + apply(p.reshape(shape), bu, bv).ravel()
+        r[k] = 0.0
+        p += cho_solve_banded((c, False), r, check_finite=False)
+        p[k] = 0.0
+        return p.reshape(shape)
+
+    def _lu(self, bu, bv, rhs, k):
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.linalg import splu
+
+        n0, n1 = self.n0, self.n1
+        idx = np.arange(n0 * n1).reshape(n0, n1)
+        rows, cols, vals = [], [], []
+        diag = np.zeros((n0, n1))
+        for a, b, w in ((idx[:-1], idx[1:], bu), (idx[:, :-1], idx[:, 1:], bv)):
+            rows += [a.ravel(), b.ravel()]
+            cols += [b.ravel(), a.ravel()]
+            vals += [w.ravel(), w.ravel()]
+        diag[:-1] -= bu
+        diag[1:] -= bu
+        diag[:, :-1] -= bv
+        diag[:, 1:] -= bv
+        rows.append(idx.ravel())
+        cols.append(idx.ravel())
+        vals.append(diag.ravel())
+        r, cc, vv = np.concatenate(rows), np.concatenate(cols), np.concatenate(vals)
+        keep = r != k
+        r, cc, vv = np.concatenate([r[keep], [k]]), np.concatenate([cc[keep], [k]]), np.concatenate([vv[keep], [1.0]])
+        a = coo_matrix((vv, (r, cc)), shape=(n0 * n1, n0 * n1)).tocsc()
+        b = rhs.ravel().copy()
+        b[k] = 0.0
+        lu = splu(a, permc_spec="MMD_AT_PLUS_A")     # minimum degree on A + A^T: 30 % faster than COLAMD here
+        p = lu.solve(b)
+        p += lu.solve(b - a @ p)
+        return p.reshape(n0, n1)
