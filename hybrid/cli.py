@@ -104,11 +104,12 @@ def _setup(args, case):
 
 def cmd_run(args):
     from .plots import plot_run
-    from .rao import run_regular
+    from .rao import plane_for_heading, run_regular
 
     case = load_case(args.case)
     setup = _setup(args, case)
-    out = Path(args.out) if args.out else (_out_dir(case, None) / f"run_{setup.model}_w{args.omega:.4f}.h5")
+    fill_tag = "" if setup.fill is None else f"_fill{100 * setup.fill:.0f}"
+    out = Path(args.out) if args.out else (_out_dir(case, None) / f"run_{setup.model}{fill_tag}_h{args.heading:.0f}_w{args.omega:.4f}.h5")
     out.parent.mkdir(parents=True, exist_ok=True)
     fill = "" if setup.fill is None else f", fill {100 * setup.fill:.0f} %"
     print(f"{case.name}: omega {args.omega:g} rad/s, heading {args.heading:g} deg, tanks {setup.model}{fill}, "
@@ -118,7 +119,7 @@ def cmd_run(args):
     bar = tqdm(desc="steps", unit="step", disable=args.quiet)
     try:
         res = run_regular(setup, args.omega, amplitude=args.amplitude, heading_deg=args.heading, path=out,
-                          progress=bar.update)
+                          progress=bar.update, plane=plane_for_heading(args.heading))
     except Exception as e:
         bar.close()
         print(f"error: {e}; the steps done so far are in {out}", file=sys.stderr)

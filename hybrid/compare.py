@@ -28,7 +28,8 @@ QUICK = {"beam": np.round(np.linspace(0.30, 1.00, 11), 4), "head": np.round(np.l
          "vof_beam": (0.37, 0.44, 0.51, 0.58, 0.72, 0.86), "vof_head": (0.4, 0.6), "cells": (24, 17),
          "vof_max_duration": 500.0}
 FULL = {"beam": np.round(np.linspace(0.30, 1.20, 31), 4), "head": np.round(np.linspace(0.30, 1.00, 15), 4),
-        "cells": None, "vof_max_duration": None}
+        "vof_beam": np.round(np.linspace(0.30, 1.00, 11), 4), "vof_head": (0.35, 0.45, 0.6, 0.75),
+        "cells": None, "vof_max_duration": 800.0}
 HEADINGS = (("beam", 90.0, 3, "roll"), ("head", 180.0, 4, "pitch"))
 
 

@@ -116,6 +116,11 @@ class RegularResult:
                 "window_change": self.change, "duration_s": self.duration, "wall_time_s": self.wall_time}
 
 
+def plane_for_heading(heading_deg):
+    """The VOF sections' plane: longitudinal for head and following seas, transverse otherwise."""
+    return "longitudinal" if abs(math.cos(math.radians(heading_deg))) > 0.7 else "transverse"
+
+
 def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None,
                 plane="transverse", max_duration=None):
     """One regular-wave run, extended until the Fourier amplitudes have settled. plane: of the VOF

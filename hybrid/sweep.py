@@ -56,16 +56,16 @@ _setups = {}
 def run_one(case_path, spec: RunSpec, run_dir):
     """Run one spec (in whatever process) and write its files; returns the result's JSON dict."""
     from .case import load_case
-    from .rao import Setup, run_regular
+    from .rao import Setup, plane_for_heading, run_regular
 
     run_dir = Path(run_dir)
     ck = (str(case_path),) + spec.setup_key()
     if ck not in _setups:
         _setups[ck] = Setup.build(load_case(case_path), fill=spec.fill, model=spec.model,
                                   damping_ratio=spec.damping_ratio, gamma=spec.gamma, vof_cells=spec.vof_cells)
-    plane = "longitudinal" if abs(spec.heading_deg % 180) < 45 or abs(spec.heading_deg % 180) > 135 else "transverse"
     res = run_regular(_setups[ck], spec.omega, amplitude=spec.amplitude, heading_deg=spec.heading_deg,
-                      path=run_dir / f"{spec.key}.h5", plane=plane, max_duration=spec.max_duration)
+                      path=run_dir / f"{spec.key}.h5", plane=plane_for_heading(spec.heading_deg),
+                      max_duration=spec.max_duration)
     d = res.to_json()
     d["spec"] = asdict(spec)
     tmp = run_dir / f".{spec.key}.json.tmp"
