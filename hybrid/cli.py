@@ -162,15 +162,9 @@ def cmd_rao(args):
             print(f"warning: not settled within max_duration at omega = {', '.join(unsettled)} rad/s", file=sys.stderr)
     header, rows = rao_table(omegas, rao)
     write_csv(out / "rao.csv", header, rows)
-    marks = {}
-    if setup.model in ("linear", "vof"):
-        from .tanks import build_tanks
+    from .compare import tank_marks
 
-        i_plane = 0 if args.heading % 180 else 1
-        for tk in build_tanks(case, setup.fill, "linear"):
-            w0 = round(tk.natural_frequencies[i_plane], 3)
-            marks.setdefault(w0, []).append(tk.geometry.spec.name)
-    marks = [(w0, f"tanks {', '.join(n)}: {w0:.3f}") for w0, n in marks.items()]
+    marks = tank_marks(case, setup.fill, args.heading) if setup.model in ("linear", "vof") else []
     png = plot_raos(out / "rao.png", {f"{args.domain} ({setup.model})": (omegas, rao)}, args.heading,
                     marks, f"{case.name}: {tag}")
     i = 3 if args.heading % 180 else 4

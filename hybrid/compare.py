@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .plots import plot_raos
-from .rao import Setup, frequency_domain, peaks_and_troughs
+from .rao import Setup, frequency_domain, peaks_and_troughs, plane_for_heading
 from .sweep import RunSpec, run_sweep
 from .tanks import build_tanks
 
@@ -70,6 +70,17 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
     return write_outputs(case, curves, fills, out, headings)
 
 
+def tank_marks(case, fill, heading_deg):
+    """(omega, label) of the tanks' first sloshing modes in the plane the heading excites, tanks
+    with the same frequency on one mark."""
+    plane = 0 if plane_for_heading(heading_deg) == "transverse" else 1
+    marks = {}
+    for tk in build_tanks(case, fill, "linear"):
+        w0 = round(tk.natural_frequencies[plane], 3)
+        marks.setdefault(w0, []).append(tk.geometry.spec.name)
+    return [(w0, f"{'/'.join(n)} {w0:.3f}") for w0, n in marks.items()]
+
+
 def write_outputs(case, curves, fills, out, headings):
     lines, table = [], []
     all_rows = []
@@ -78,13 +89,7 @@ def write_outputs(case, curves, fills, out, headings):
             continue
         for fill in fills:
             sel = {way: curves[(name, fill, way)] for way in WAYS if (name, fill, way) in curves}
-            marks = {}
-            plane = 0 if name == "beam" else 1
-            for tk in build_tanks(case, fill, "linear"):
-                w0 = round(tk.natural_frequencies[plane], 3)
-                marks.setdefault(w0, []).append(tk.geometry.spec.name)
-            marks = [(w0, f"{'/'.join(n)} {w0:.3f}") for w0, n in marks.items()]
-            png = plot_raos(out / f"{label}_{name}_fill{100 * fill:.0f}.png", sel, heading, marks,
+            png = plot_raos(out / f"{label}_{name}_fill{100 * fill:.0f}.png", sel, heading, tank_marks(case, fill, heading),
                             f"{case.name}: {label} RAO, {name} seas, filling {100 * fill:.0f} %", dofs=(dof,))
             lines.append(str(png))
             for way, (w, r) in sel.items():
