@@ -8,7 +8,7 @@ within 1 % for every DOF that responds, or the case's max_duration is reached (t
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -63,7 +63,6 @@ class Setup:
     model: str
     damping_ratio: float | None = None
     vof_cells: tuple | None = None
-    notes: dict = field(default_factory=dict)
 
     @classmethod
     def build(cls, case: Case, fill=None, model=None, *, damping_ratio=None, gamma=None, vof_cells=None, db=None):

@@ -42,7 +42,6 @@ class VofTank:
         # rigid inertia about the centroid: cells plus their own dx^2 + dy^2 over 12
         self.inertia = float(np.sum(rho * ((X - self.centroid[0]) ** 2 + (Y - self.centroid[1]) ** 2)) * cell
                              + self.mass * (t.dx**2 + t.dy**2) / 12.0)
-        self.last = None
 
     def _motion(self, s):
         """TankMotion of the section from the ship state (linear kinematics of the ship at C)."""
@@ -64,7 +63,6 @@ class VofTank:
         loads = self.tank.advance(dt, self._motion(s0), m1)
         f = _rot(m1.phi) @ np.array([loads.force_x, loads.force_y])
         f0, mom0 = self._frozen(m1)
-        self.last = loads
         return self.J.T @ (np.array([f[0] - f0[0], f[1] - f0[1], loads.moment - mom0]) * self.width)
 
     def probes(self):
