@@ -226,6 +226,92 @@ def cmd_compare(args):
     return 0
 
 
+def cmd_collide(args):
+    from tqdm import tqdm
+
+    from .collision import load_collision_case, run_collision
+    from .collision.report import (format_table, load_result, measured_decrement, plot_energy_ratio, plot_pair,
+                                   result_path, save_result, table_rows, wet_to_dry, write_table)
+    from .collision.sloshing import graham_rodriguez
+
+    case = load_collision_case(args.case)
+    tests = [case.test(n) for n in args.test] if args.test else list(case.tests)
+    out = Path(args.out) if args.out else Path("results") / case.name
+    out.mkdir(parents=True, exist_ok=True)
+    duration = args.duration
+    if duration is not None and not duration > 0:
+        raise CaseError(f"--duration must be > 0 s, got {duration}")
+
+    def one(test, model):
+        label = model if test.wet else "rigid"
+        path = result_path(out, test.name, label if duration is None else f"{label}_{duration:g}s")
+        res = load_result(path)
+        if res is not None:
+            return res, True
+        bar = None
+        progress = None
+        if label == "vof" and not args.quiet:
+            bar = tqdm(desc=f"{test.name} vof steps", unit="step", leave=False)
+            progress = lambda k, n: (setattr(bar, "total", n), bar.update(k - bar.n))
+        try:
+            res = run_collision(case, test, label, duration=duration, progress=progress)
+        finally:
+            if bar is not None:
+                bar.close()
+        save_result(path, res, {"case": str(case.path), "test": test.name, "tank_model": label})
+        return res, False
+
+    results, skipped = [], 0
+    for test in tqdm(tests, desc="tests", unit="test", disable=args.quiet):
+        res, old = one(test, args.tank)
+        skipped += old
+        results.append(res)
+    rows = table_rows(results, case)
+    print(format_table(rows))
+    if skipped:
+        print(f"({skipped} test(s) read back from {out}: already done)")
+    for wet, dry, r_ed, r_rel in wet_to_dry(rows):
+        print(f"{wet} / {dry}: E_D wet / dry {r_ed:.3f}, (E_D / E_K0) wet / dry {r_rel:.3f}")
+    csv = write_table(out / f"collision_{args.tank}.csv", rows)
+    print(csv)
+    by = {r.test: r for r in results}
+    pair = args.pair or ("S1-V7" if "S1-V7" in by else None)
+    for r in results:
+        twin = ("N" + r.test[1:]) if r.test.startswith("S") else None
+        if twin and (pair is None or r.test == pair) and any(t.name == twin for t in case.tests):
+            dry = by.get(twin) or one(case.test(twin), "rigid")[0]
+            print(plot_pair(out / f"force_{r.test}_{twin}_{args.tank}.png", r, dry))
+            break
+    print(plot_energy_ratio(out / f"energy_ratio_{args.tank}.png", rows, case))
+    if args.tank == "vof":
+        for r in results:
+            test = case.test(r.test)
+            if not test.wet:
+                continue
+            tanks = case.tanks_for(test)
+            per = {f"eta_{tk.name}_fore_m": graham_rodriguez(tk.water_mass, tk.length, tk.depth, g=case.g).periods[0]
+                   for tk in tanks}
+            dec = {k: measured_decrement(r, per[k]) .get(k) for k in per}
+            print(f"{r.test}: measured log decrement (eq. 12) "
+                  + ", ".join(f"{k.split('_')[1]} {'n/a (run < 2 periods)' if v is None else f'{v:.3f}'}"
+                              for k, v in dec.items()))
+    if args.decrement:
+        lines = ["test,log_decrement,E_D_J,E_D_over_E_K0"]
+        print("sensitivity of E_D to the log decrement (linear tanks):")
+        for test in tests:
+            if not test.wet:
+                continue
+            vals = []
+            for d in args.decrement:
+                r = run_collision(case, test, "linear", log_decrement=d, duration=duration)
+                vals.append(r.deformation_energy)
+                lines.append(f"{test.name},{d:g},{r.deformation_energy:.6g},{r.deformation_energy / r.E_K0:.6g}")
+            print(f"  {test.name}: " + ", ".join(f"delta {d:g}: {v:.3f} J" for d, v in zip(args.decrement, vals)))
+        (out / "decrement_sensitivity.csv").write_text("\n".join(lines) + "\n")
+        print(out / "decrement_sensitivity.csv")
+    return 0
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="hybrid", description=(
         "Ship motions in waves coupled with tank sloshing: BEM coefficients, retardation functions, "
@@ -291,6 +377,17 @@ def build_parser():
     n.add_argument("case")
     n.add_argument("--fill", type=float, action="append", help="filling (repeatable; default the case's)")
     n.set_defaults(func=cmd_tanks)
+    x = sub.add_parser("collide", help="ship collision tests with sloshing (seed 000): table, histories, figures")
+    x.add_argument("case", help="collision case file, e.g. cases/tabri_collision.toml")
+    x.add_argument("--tank", choices=("linear", "vof", "rigid"), default="linear",
+                   help="the striking ship's tanks in the wet tests (dry tests always carry fixed masses)")
+    x.add_argument("--test", action="append", help="test name (repeatable; default all)")
+    x.add_argument("--duration", type=float, help="s simulated from first contact (default the case's)")
+    x.add_argument("--decrement", type=float, nargs="+", help="log decrements for a sensitivity run of E_D (linear)")
+    x.add_argument("--pair", help="wet test whose force figure to draw with its dry twin (default the first)")
+    x.add_argument("--out", help="output folder (default results/CASE_NAME)")
+    x.add_argument("--quiet", action="store_true")
+    x.set_defaults(func=cmd_collide)
     return p
 
 

@@ -1,0 +1,253 @@
+"""The collision case file: the two ship models, the striking ship's loadings (seed 000 Table 1),
+its tanks, the bulb and foam, and the test matrix (Tables C1 and C2). See cases/README.md."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from ..case import CaseError, read_toml
+
+
+@dataclass(frozen=True)
+class ShipModel:
+    """One ship model: main dimensions, mass properties about G and added-mass coefficients."""
+    name: str
+    length: float                  # m
+    breadth: float                 # m
+    draught: float                 # m
+    mass: float                    # kg, everything on board (the tanks' water included)
+    kg: float                      # m, G above the base line
+    lcg: float                     # m, G from midship, forward positive
+    radii: tuple                   # (k_xx, k_yy, k_zz) m about G
+    mu: tuple                      # (mu_1 .. mu_6): mu_1-3 of the mass, mu_4-6 of mass k^2 (seed 000 eqs 10-11)
+
+    @property
+    def inertia(self):
+        return self.mass * np.asarray(self.radii) ** 2
+
+    @property
+    def added_mass(self):
+        """Diagonal infinite-frequency added masses (kg, kg m^2) in G's axes."""
+        m, k = self.mass, np.asarray(self.radii)
+        mu = np.asarray(self.mu)
+        return np.concatenate([mu[:3] * m, mu[3:] * m * k**2])
+
+    def restoring(self, rho, g):
+        """Hydrostatic stiffness (heave N/m, roll and pitch N m/rad) of a box hull of the model's
+        length, breadth and draught holding the model's displacement mass / rho."""
+        vol = self.mass / rho
+        awp = self.length * self.breadth
+        kb = 0.5 * self.draught
+        gm_t = kb + self.breadth**3 * self.length / 12.0 / vol - self.kg
+        gm_l = kb + self.length**3 * self.breadth / 12.0 / vol - self.kg
+        return np.array([rho * g * awp, self.mass * g * gm_t, self.mass * g * gm_l])
+
+
+@dataclass(frozen=True)
+class CollisionTank:
+    """One tank of the striking ship in one test: a box of length l_T along the ship."""
+    name: str
+    length: float                  # m, l_T (the sloshing direction)
+    height: float                  # m
+    x_centre: float                # m from midship
+    water_mass: float              # kg
+    fill_ratio: float              # h_w / l_T
+    density: float = 1000.0
+
+    @property
+    def depth(self):
+        return self.fill_ratio * self.length
+
+    @property
+    def breadth(self):
+        """Derived from the water mass and h_w / l_T: m / (rho l_T h_w)."""
+        return self.water_mass / (self.density * self.length * self.depth)
+
+
+@dataclass(frozen=True)
+class Bulb:
+    """Axisymmetric rigid bulb: a paraboloid nose r^2 = 2 R d (d behind the tip) up to the
+    radius r_max, then a cylinder; the foam crushes at sigma over the bulb's section at the
+    side, pi r(delta)^2, and unloads elastically at a constant stiffness."""
+    height_above_base: float       # m, the bulb's axis above the striking ship's base line
+    nose_radius: float             # m, R
+    radius: float                  # m, r_max
+    crushing_strength: float       # Pa
+    unloading_stiffness: float     # N/m
+
+
+@dataclass(frozen=True)
+class CollisionTest:
+    name: str
+    u0: float                      # m/s
+    lightship_mass: float          # kg
+    water: tuple                   # (fore, aft) kg
+    fill_ratio: tuple | None       # (fore, aft) h_w / l_T; None for a dry test (water as fixed masses)
+    loading: str                   # the row of [[loadings]] giving KG, LCG, radii, mu
+
+    @property
+    def wet(self):
+        return self.fill_ratio is not None
+
+    @property
+    def mass(self):
+        return self.lightship_mass + sum(self.water)
+
+    @property
+    def twin(self):
+        """The dry test with the same masses and speed (S1-V7 -> N1-V7)."""
+        return ("N" + self.name[1:]) if self.name.startswith("S") else None
+
+
+@dataclass(frozen=True)
+class Sloshing:
+    modes: int = 3                 # Graham-Rodriguez modes per tank
+    log_decrement: float = 0.3     # delta of eq. (6), when no fit is given
+    log_decrement_fit: tuple | None = None   # (c0, c1, c2): delta = c0 + c1 h_w / l_T + c2 u0 per tank
+
+    def decrement(self, fill_ratio, u0):
+        if self.log_decrement_fit is None:
+            return self.log_decrement
+        c0, c1, c2 = self.log_decrement_fit
+        return max(0.0, c0 + c1 * fill_ratio + c2 * u0)
+    vof_cells: tuple = (96, 25)    # the VOF section's grid, along the tank x up
+    vof_step: float = 2.0e-3       # s, the coupling step with VOF tanks
+
+
+@dataclass(frozen=True)
+class Simulation:
+    duration: float = 2.0          # s after first contact
+    output_interval: float = 1.0e-3
+    rtol: float = 1.0e-9
+    max_step: float = 1.0e-3       # s, DOPRI5's largest step
+    coupling: str = "kirchhoff"    # velocity terms: kirchhoff (energy-exact) or "seed" (eq. A.5 as printed)
+
+
+@dataclass(frozen=True)
+class CollisionCase:
+    name: str
+    path: Path
+    rho: float
+    g: float
+    striking: ShipModel            # dimensions only: its mass properties come from the loading
+    struck: ShipModel
+    loadings: dict                 # name -> ShipModel of the striking ship
+    tank_length: float
+    tank_height: float
+    tank_x: tuple                  # (fore, aft) centres from midship
+    bulb: Bulb
+    sloshing: Sloshing
+    simulation: Simulation
+    tests: tuple
+
+    def test(self, name):
+        for t in self.tests:
+            if t.name == name:
+                return t
+        raise CaseError(f"{self.path}: no test {name!r}; the case has {', '.join(t.name for t in self.tests)}")
+
+    def striking_for(self, test: CollisionTest) -> ShipModel:
+        """The striking ship of a test: the loading's KG, LCG, radii, draught and mu, the test's mass."""
+        return replace(self.loadings[test.loading], mass=test.mass, name=f"striking {test.name}")
+
+    def tanks_for(self, test: CollisionTest):
+        names = ("fore", "aft")
+        if not test.wet:
+            return []
+        return [CollisionTank(n, self.tank_length, self.tank_height, x, m, f)
+                for n, x, m, f in zip(names, self.tank_x, test.water, test.fill_ratio) if m > 0]
+
+
+def _ship(t, name, dims=None):
+    length = t.get("length", float, dims.length if dims else ..., positive=True)
+    breadth = t.get("breadth", float, dims.breadth if dims else ..., positive=True)
+    draught = t.get("draught", float, ..., positive=True)
+    mass = t.get("mass", float, ..., positive=True)
+    kg = t.get("KG", float, ..., positive=True)
+    lcg = t.get("LCG", float, 0.0)
+    radii = tuple(t.get("radii_of_gyration", list, ..., length=3, positive=True))
+    mu1 = t.get("surge_added_mass", float, 0.05, nonneg=True)
+    mu = t.get("added_mass", list, ..., length=5)
+    if any(x < 0 for x in mu):
+        raise CaseError(f"{t.source}: [{t.where}] added_mass: coefficients must be >= 0, got {mu}")
+    return ShipModel(name, length, breadth, draught, mass, kg, lcg, radii, (mu1, *mu))
+
+
+def load_collision_case(path) -> CollisionCase:
+    path = Path(path)
+    root = read_toml(path, "collision case file")
+    c = root.table("case")
+    name = c.get("name", str, path.stem)
+    c.get("description", str, "")
+    c.done()
+    env = root.table("environment", None)
+    rho = env.get("rho", float, 1000.0, positive=True)
+    g = env.get("g", float, 9.81, positive=True)
+    env.done()
+
+    s = root.table("striking")
+    length = s.get("length", float, ..., positive=True)
+    breadth = s.get("breadth", float, ..., positive=True)
+    s.done()
+    striking = ShipModel("striking", length, breadth, math.nan, math.nan, math.nan, 0.0, (1, 1, 1), (0,) * 6)
+    b = root.table("struck")
+    struck = _ship(b, "struck", None)
+    b.done()
+    loadings = {}
+    for t in root.tables("loadings"):
+        nm = t.get("name", str)
+        loadings[nm] = _ship(t, nm, striking)
+        t.done()
+    if not loadings:
+        raise CaseError(f"{path}: [[loadings]]: none given; add the striking ship's mass properties (Table 1)")
+
+    tk = root.table("tanks")
+    tank_length = tk.get("length", float, ..., positive=True)
+    tank_height = tk.get("height", float, ..., positive=True)
+    tank_x = tuple(tk.get("x_centres", list, ..., length=2))
+    tk.done()
+
+    bl = root.table("bulb")
+    bulb = Bulb(bl.get("height_above_base", float, ..., positive=True), bl.get("nose_radius", float, ..., positive=True),
+                bl.get("radius", float, ..., positive=True), bl.get("crushing_strength", float, ..., positive=True),
+                bl.get("unloading_stiffness", float, ..., positive=True))
+    bl.done()
+
+    sl = root.table("sloshing", None)
+    cells = sl.get("vof_cells", list, [96, 25], length=2, positive=True)
+    fit = sl.get("log_decrement_fit", list, None, length=3)
+    sloshing = Sloshing(sl.get("modes", int, 3, positive=True), sl.get("log_decrement", float, 0.3, nonneg=True),
+                        None if fit is None else tuple(fit), (int(cells[0]), int(cells[1])),
+                        sl.get("vof_step", float, 2.0e-3, positive=True))
+    sl.done()
+    sm = root.table("simulation", None)
+    sim = Simulation(sm.get("duration", float, 2.0, positive=True), sm.get("output_interval", float, 1e-3, positive=True),
+                     sm.get("rtol", float, 1e-9, positive=True), sm.get("max_step", float, 1e-3, positive=True),
+                     sm.get("coupling", str, "kirchhoff", choices=("kirchhoff", "seed")))
+    sm.done()
+
+    tests = []
+    for t in root.tables("tests"):
+        nm = t.get("name", str)
+        water = tuple(t.get("water", list, ..., length=2))
+        if any(w < 0 for w in water):
+            raise CaseError(f"{t.source}: [{t.where}] water: masses must be >= 0 kg, got {water}")
+        fill = t.get("fill_ratio", list, None, length=2)
+        if fill is not None:
+            for w, f in zip(water, fill):
+                if (w > 0) != (f > 0) or f < 0 or f * tank_length > tank_height:
+                    raise CaseError(f"{t.source}: [{t.where}] fill_ratio: {fill} does not fit water {water} "
+                                    f"in tanks {tank_length} m long and {tank_height} m high; give h_w / l_T "
+                                    "> 0 exactly where there is water")
+        loading = t.get("loading", str, choices=tuple(loadings))
+        tests.append(CollisionTest(nm, t.get("u0", float, ..., positive=True), t.get("lightship_mass", float, ..., positive=True),
+                                   water, None if fill is None else tuple(fill), loading))
+        t.done()
+    if not tests:
+        raise CaseError(f"{path}: [[tests]]: none given")
+    root.done()
+    return CollisionCase(name, path, rho, g, striking, struck, loadings, tank_length, tank_height, tank_x, bulb,
+                         sloshing, sim, tuple(tests))

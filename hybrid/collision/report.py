@@ -1,0 +1,181 @@
+"""Collision runs to files: one HDF5 per test and model (written whole, then renamed, so a
+sweep stopped part way keeps every finished test and a rerun skips them), the table of
+results (CSV and printed), the measured sloshing decrement and the figures."""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+from .run import CollisionResult
+
+COLUMNS = ("test", "E_D_J", "E_D_over_E_K0", "max_penetration_m", "first_peak_force_N", "first_peak_duration_s")
+EXTRA = ("tank_model", "minorsky", "contacts", "E_K0_J", "mass_ratio", "log_decrement")
+SERIES = (("t", "s"), ("force", "N"), ("penetration", "m"), ("E_D", "J"), ("u_striking", "m/s"),
+          ("u_struck", "m/s"), ("energy", "J"), ("momentum", "kg m/s"))
+
+
+def result_path(out, test, model):
+    return Path(out) / f"{test}_{model}.h5"
+
+
+def save_result(path, res: CollisionResult, inputs: dict):
+    path = Path(path)
+    tmp = path.with_suffix(".h5.part")
+    with h5py.File(tmp, "w") as h:
+        h.attrs["format"] = "shipslosh-collision"
+        h.attrs["complete"] = True
+        h.attrs["row"] = json.dumps(res.row(), default=float)
+        h.attrs["E_K0_J"] = res.E_K0
+        h.attrs["minorsky"] = res.minorsky
+        h.attrs["settings"] = json.dumps(res.settings, default=float)
+        for k, v in inputs.items():
+            h.attrs[f"input_{k}"] = v
+        for name, unit in SERIES:
+            ds = h.create_dataset(name, data=getattr(res, name))
+            ds.attrs["units"] = unit
+        ds = h.create_dataset("slosh", data=res.slosh)
+        ds.attrs["columns"] = ",".join(res.slosh_names)
+        ds.attrs["units"] = "m"
+    os.replace(tmp, path)
+
+
+def load_result(path) -> CollisionResult | None:
+    """A finished test's result, or None if the file is missing or incomplete."""
+    path = Path(path)
+    if not path.exists():
+        return None
+    try:
+        with h5py.File(path, "r") as h:
+            if not h.attrs.get("complete", False):
+                return None
+            row = json.loads(h.attrs["row"])
+            data = {name: h[name][...] for name, _ in SERIES}
+            slosh = h["slosh"][...]
+            names = tuple(x for x in h["slosh"].attrs["columns"].split(",") if x)
+            return CollisionResult(row["test"], row["tank_model"], float(h.attrs["E_K0_J"]), float(h.attrs["minorsky"]),
+                                   slosh=slosh, slosh_names=names, settings=json.loads(h.attrs["settings"]), **data)
+    except (OSError, KeyError):
+        return None
+
+
+def table_rows(results, case):
+    rows = []
+    for r in results:
+        test = case.test(r.test)
+        row = r.row()
+        dec = r.settings.get("log_decrement") or []
+        row.update(E_K0_J=r.E_K0, mass_ratio=test.mass / case.struck.mass,
+                   log_decrement=float(np.mean(dec)) if r.tank_model == "linear" and len(dec) else float("nan"))
+        rows.append(row)
+    return rows
+
+
+def write_table(path, rows):
+    cols = COLUMNS + EXTRA
+    with open(path, "w") as f:
+        f.write(",".join(cols) + "\n")
+        for row in rows:
+            f.write(",".join(str(row[c]) if isinstance(row[c], str) else f"{float(row[c]):.6g}" for c in cols) + "\n")
+    return path
+
+
+def format_table(rows):
+    head = f"{'test':8s} {'model':7s} {'E_D (J)':>8s} {'E_D/E_K0':>9s} {'Minorsky':>9s} {'pen (mm)':>9s} " \
+           f"{'F1 (N)':>7s} {'T1 (s)':>7s} {'contacts':>8s}"
+    lines = [head]
+    for r in rows:
+        lines.append(f"{r['test']:8s} {r['tank_model']:7s} {r['E_D_J']:8.3f} {r['E_D_over_E_K0']:9.4f} {r['minorsky']:9.4f} "
+                     f"{1e3 * r['max_penetration_m']:9.2f} {r['first_peak_force_N']:7.1f} {r['first_peak_duration_s']:7.3f} "
+                     f"{r['contacts']:8d}")
+    return "\n".join(lines)
+
+
+def wet_to_dry(rows):
+    """(wet test, dry twin, E_D wet / E_D dry, (E_D/E_K0) wet / dry) for the pairs in rows."""
+    by = {r["test"]: r for r in rows}
+    out = []
+    for r in rows:
+        twin = ("N" + r["test"][1:]) if r["test"].startswith("S") else None
+        if twin in by:
+            d = by[twin]
+            out.append((r["test"], twin, r["E_D_J"] / d["E_D_J"], r["E_D_over_E_K0"] / d["E_D_over_E_K0"]))
+    return out
+
+
+def measured_decrement(res: CollisionResult, period):
+    """Seed 000 eq. (12), delta = ln(X1 / X2), per tank from its fore-wall elevation: X1 and X2
+    the first two crests after the contact, taken as the largest value in each period-long
+    window from the first contact. None where the run is shorter than two periods."""
+    out = {}
+    for j, name in enumerate(res.slosh_names):
+        if not name.endswith("_fore_m"):
+            continue
+        t, eta = res.t, res.slosh[:, j]
+        if t[-1] < 2.0 * period:
+            out[name] = None
+            continue
+        w1 = (t >= 0) & (t < period)
+        w2 = (t >= period) & (t < 2 * period)
+        x1, x2 = np.max(eta[w1]), np.max(eta[w2])
+        out[name] = float(np.log(x1 / x2)) if x1 > 0 and x2 > 0 else None
+    return out
+
+
+def plot_pair(path, wet: CollisionResult, dry: CollisionResult | None):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    for r, style in ((wet, "-"), (dry, "--")):
+        if r is None:
+            continue
+        lab = f"{r.test} ({r.tank_model})"
+        ax[0].plot(r.t, r.force, style, label=lab)
+        ax[1].plot(1e3 * r.penetration, r.force, style, label=lab)
+    ax[0].set_xlim(0, min(1.0, wet.t[-1]))
+    ax[0].set_xlabel("time (s)")
+    ax[0].set_ylabel("contact force (N)")
+    ax[1].set_xlabel("penetration (mm)")
+    ax[1].set_ylabel("contact force (N)")
+    for a in ax:
+        a.grid(alpha=0.3)
+        a.legend()
+    fig.suptitle("Contact force: wet test and its dry twin")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def plot_energy_ratio(path, rows, case):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .run import minorsky_ratio
+
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    marks = {"rigid": ("s", "dry (fixed masses)"), "linear": ("o", "wet, linear sloshing"), "vof": ("^", "wet, VOF tanks")}
+    for model, (m, lab) in marks.items():
+        sel = [r for r in rows if r["tank_model"] == model]
+        if sel:
+            ax.plot([r["mass_ratio"] for r in sel], [r["E_D_over_E_K0"] for r in sel], m, label=lab, alpha=0.8)
+    ratios = np.array(sorted({r["mass_ratio"] for r in rows}))
+    if ratios.size:
+        mk = [minorsky_ratio(case.striking_for(case.test(r["test"])), case.struck) for r in rows]
+        mr = [r["mass_ratio"] for r in rows]
+        order = np.argsort(mr)
+        ax.plot(np.array(mr)[order], np.array(mk)[order], "k-", lw=1, label="Minorsky, eq. (1)")
+    ax.set_xlabel("mass ratio m_A / m_B")
+    ax.set_ylabel("E_D / E_K0")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
