@@ -230,9 +230,8 @@ def cmd_collide(args):
     from tqdm import tqdm
 
     from .collision import load_collision_case, run_collision
-    from .collision.report import (format_table, load_result, measured_decrement, plot_energy_ratio, plot_pair,
-                                   result_path, save_result, table_rows, wet_to_dry, write_table)
-    from .collision.sloshing import graham_rodriguez
+    from .collision.report import (format_table, load_result, plot_energy_ratio, plot_pair, result_path, save_result,
+                                   table_rows, wet_to_dry, write_table)
 
     case = load_collision_case(args.case)
     tests = [case.test(n) for n in args.test] if args.test else list(case.tests)
@@ -283,18 +282,25 @@ def cmd_collide(args):
             print(plot_pair(out / f"force_{r.test}_{twin}_{args.tank}.png", r, dry))
             break
     print(plot_energy_ratio(out / f"energy_ratio_{args.tank}.png", rows, case))
-    if args.tank == "vof":
-        for r in results:
-            test = case.test(r.test)
-            if not test.wet:
-                continue
-            tanks = case.tanks_for(test)
-            per = {f"eta_{tk.name}_fore_m": graham_rodriguez(tk.water_mass, tk.length, tk.depth, g=case.g).periods[0]
-                   for tk in tanks}
-            dec = {k: measured_decrement(r, per[k]) .get(k) for k in per}
-            print(f"{r.test}: measured log decrement (eq. 12) "
-                  + ", ".join(f"{k.split('_')[1]} {'n/a (run < 2 periods)' if v is None else f'{v:.3f}'}"
-                              for k, v in dec.items()))
+    if args.fit_decrement:
+        from .collision.decrement import fit, measure_tests
+
+        print("sloshing decrement of each wet tank on its VOF section after the impact (eq. 12):")
+        runs = measure_tests(case, tests, progress=lambda r: print(
+            f"  {r.test:7s} {r.tank:4s} h_w/l_T {r.fill_ratio:.2f} u0 {r.u0:.1f} m/s: speed loss {r.speed_loss:.3f} m/s "
+            f"over {r.pulse:.3f} s, crests {1e3 * r.crests[0]:.1f} / {1e3 * r.crests[1]:.1f} mm (delta {r.delta_crests:.3f}), "
+            f"delta from the energy {r.delta:.3f}"))
+        lines = ["test,tank,fill_ratio,u0_m_s,speed_loss_m_s,pulse_s,X1_m,X2_m,log_decrement_crests,log_decrement"]
+        lines += [f"{r.test},{r.tank},{r.fill_ratio:g},{r.u0:g},{r.speed_loss:.6g},{r.pulse:.6g},{r.crests[0]:.6g},"
+                  f"{r.crests[1]:.6g},{r.delta_crests:.6g},{r.delta:.6g}" for r in runs]
+        (out / "decrement_vof.csv").write_text("\n".join(lines) + "\n")
+        try:
+            c, rms = fit(runs)
+            print(f"fit: delta = {c[0]:.3f} + {c[1]:.3f} h_w/l_T + {c[2]:.3f} u0 (rms residual {rms:.3f}); "
+                  f"[sloshing] log_decrement_fit = [{c[0]:.4g}, {c[1]:.4g}, {c[2]:.4g}]")
+        except ValueError as e:
+            print(f"fit: {e}")
+        print(out / "decrement_vof.csv")
     if args.decrement:
         lines = ["test,log_decrement,E_D_J,E_D_over_E_K0"]
         print("sensitivity of E_D to the log decrement (linear tanks):")
@@ -384,6 +390,8 @@ def build_parser():
     x.add_argument("--test", action="append", help="test name (repeatable; default all)")
     x.add_argument("--duration", type=float, help="s simulated from first contact (default the case's)")
     x.add_argument("--decrement", type=float, nargs="+", help="log decrements for a sensitivity run of E_D (linear)")
+    x.add_argument("--fit-decrement", action="store_true",
+                   help="measure each wet tank's sloshing decrement on a VOF section and fit delta(h_w/l_T, u0)")
     x.add_argument("--pair", help="wet test whose force figure to draw with its dry twin (default the first)")
     x.add_argument("--out", help="output folder (default results/CASE_NAME)")
     x.add_argument("--quiet", action="store_true")

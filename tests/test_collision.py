@@ -54,12 +54,17 @@ def test_energy_conserved_with_elastic_contact_and_no_damping(case):
 
 def test_momentum_conserved_during_contact(case):
     """Contact forces are internal: the inertial momentum of both ships with their added masses
-    and the liquid's modes stays at its initial value through plastic contact and damping."""
-    res = run_collision(case, case.test("S2-V10"), "linear", duration=0.5)
+    and the liquid's modes stays at its initial value through plastic contact and damping (the
+    hulls' drag, an external force, left out)."""
+    res = run_collision(case, case.test("S2-V10"), "linear", duration=0.5, sway_drag=False)
     p0 = res.momentum[0]
     assert np.max(np.abs(res.momentum - p0)) < 1e-9 * abs(p0)
     # and the energy balance closes with the deformation energy and the modes' dissipation
     assert np.max(np.abs(res.energy - res.energy[0])) < 1e-7 * res.energy[0]
+    # with the drag the energy balance still closes (its dissipation is booked), the momentum falls
+    dragged = run_collision(case, case.test("S2-V10"), "linear", duration=0.5)
+    assert np.max(np.abs(dragged.energy - dragged.energy[0])) < 1e-7 * dragged.energy[0]
+    assert dragged.momentum[-1] < p0 * (1 - 1e-4)
 
 
 def test_one_dimensional_limit_is_minorsky(case):
@@ -70,7 +75,7 @@ def test_one_dimensional_limit_is_minorsky(case):
     struck = dataclasses.replace(case.struck, kg=a.kg - a.draught + case.struck.draught)
     c = dataclasses.replace(case, struck=struck,
                             bulb=dataclasses.replace(case.bulb, height_above_base=a.kg, unloading_stiffness=1e10))
-    res = run_collision(c, test, duration=0.4)
+    res = run_collision(c, test, duration=0.4, sway_drag=False)
     assert res.deformation_energy / res.E_K0 == pytest.approx(minorsky_ratio(a, struck), rel=1e-4)
 
 
@@ -128,3 +133,19 @@ def test_collide_cli_writes_table_and_resumes(tmp_path, capsys):
     capsys.readouterr()
     assert main(args) == 0
     assert "3 test(s) read back" in capsys.readouterr().out
+
+
+def test_decrement_of_a_gentle_stop_is_small_and_positive(case):
+    """A tank stopped gently (1 cm/s) then held sloshes almost linearly and without forcing: its
+    mechanical energy only falls, slowly (laminar boundary layers), so the equivalent decrement is
+    small and positive; a fit through exact data returns its coefficients."""
+    from hybrid.collision.decrement import DecrementRun, fit, measure
+
+    tank = case.tanks_for(case.test("S1-V7"))[1]
+    crests, _, delta, ts, eta, energy = measure(tank, 0.01, 0.09, cells=(48, 13), g=case.g)
+    assert 0.0 < delta < 0.05
+    assert np.max(energy[ts > 0.2]) <= energy[np.searchsorted(ts, 0.2)] * (1 + 0.01)   # within its 0.7 % wobble
+    runs = [DecrementRun("x", "t", f, u, 0, 0, (0, 0), 0, 0.1 + 0.5 * f + 0.2 * u, None, None, None)
+            for f, u in ((0.08, 0.4), (0.13, 0.7), (0.1, 1.0), (0.17, 0.4))]
+    c, rms = fit(runs)
+    np.testing.assert_allclose(c, (0.1, 0.5, 0.2), atol=1e-12)

@@ -92,9 +92,10 @@ def test_standing_wave_keeps_its_energy():
     w1 = np.sqrt(9.81 * k * np.tanh(k * h))
     t = Tank(b, 0.7, h, cells=(n, 35), initial_surface=lambda x: a * np.cos(k * (x + b / 2)))
 
+    rest = 0.5 * 999.0 * 9.81 * h**2 * b
+
     def energy():
-        col = np.sum(t.vof.c, axis=1) * t.dy                   # exact potential energy of the columns
-        return t.kinetic_energy() + np.sum(999.0 * 9.81 * (col**2 - h**2) / 2) * t.dx
+        return t.kinetic_energy() + t.potential_energy() - rest
 
     dt = 2 * np.pi / w1 / 20
     e = []

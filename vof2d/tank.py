@@ -294,6 +294,14 @@ class Tank:
     def liquid_volume(self):
         return self.vof.volume()
 
+    def potential_energy(self):
+        """Gravity potential of the liquid's excess density over the gas, per metre (J/m), in tank axes
+        with g along -y: from the liquid column in each cell column, (rho_l - rho_g) g col^2 / 2 dx,
+        exact for a single-valued surface (the cell-centre sum would carry an error of order
+        rho g dy^2 per column, which swamps a small wave's energy)."""
+        col = np.sum(self.vof.c, axis=1) * self.dy
+        return float(0.5 * (self.liquid.density - self.gas.density) * self.g * np.sum(col**2) * self.dx)
+
     def kinetic_energy(self):
         rho = self.density()
         ru, rv = self._face_densities(rho)

@@ -23,6 +23,7 @@ class ShipModel:
     lcg: float                     # m, G from midship, forward positive
     radii: tuple                   # (k_xx, k_yy, k_zz) m about G
     mu: tuple                      # (mu_1 .. mu_6): mu_1-3 of the mass, mu_4-6 of mass k^2 (seed 000 eqs 10-11)
+    sway_drag: float = 0.0         # C_D of the cross-flow drag 1/2 rho C_D L T |v| v
 
     @property
     def inertia(self):
@@ -173,7 +174,8 @@ def _ship(t, name, dims=None):
     mu = t.get("added_mass", list, ..., length=5)
     if any(x < 0 for x in mu):
         raise CaseError(f"{t.source}: [{t.where}] added_mass: coefficients must be >= 0, got {mu}")
-    return ShipModel(name, length, breadth, draught, mass, kg, lcg, radii, (mu1, *mu))
+    cd = t.get("sway_drag_coefficient", float, 0.0, nonneg=True)
+    return ShipModel(name, length, breadth, draught, mass, kg, lcg, radii, (mu1, *mu), cd)
 
 
 def load_collision_case(path) -> CollisionCase:

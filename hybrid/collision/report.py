@@ -106,25 +106,6 @@ def wet_to_dry(rows):
     return out
 
 
-def measured_decrement(res: CollisionResult, period):
-    """Seed 000 eq. (12), delta = ln(X1 / X2), per tank from its fore-wall elevation: X1 and X2
-    the first two crests after the contact, taken as the largest value in each period-long
-    window from the first contact. None where the run is shorter than two periods."""
-    out = {}
-    for j, name in enumerate(res.slosh_names):
-        if not name.endswith("_fore_m"):
-            continue
-        t, eta = res.t, res.slosh[:, j]
-        if t[-1] < 2.0 * period:
-            out[name] = None
-            continue
-        w1 = (t >= 0) & (t < period)
-        w2 = (t >= period) & (t < 2 * period)
-        x1, x2 = np.max(eta[w1]), np.max(eta[w2])
-        out[name] = float(np.log(x1 / x2)) if x1 > 0 and x2 > 0 else None
-    return out
-
-
 def plot_pair(path, wet: CollisionResult, dry: CollisionResult | None):
     import matplotlib
     matplotlib.use("Agg")
@@ -138,6 +119,8 @@ def plot_pair(path, wet: CollisionResult, dry: CollisionResult | None):
         ax[0].plot(r.t, r.force, style, label=lab)
         ax[1].plot(1e3 * r.penetration, r.force, style, label=lab)
     ax[0].set_xlim(0, min(1.0, wet.t[-1]))
+    deepest = max(r.max_penetration for r in (wet, dry) if r is not None)
+    ax[1].set_xlim(-0.1e3 * deepest, 1.05e3 * deepest)        # the ships' separation after contact is not of interest
     ax[0].set_xlabel("time (s)")
     ax[0].set_ylabel("contact force (N)")
     ax[1].set_xlabel("penetration (mm)")

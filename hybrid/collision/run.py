@@ -66,10 +66,18 @@ class CollisionResult:
         i1 = i0 + int(off[0]) if off.size else len(on) - 1
         return float(np.max(self.force[i0:i1 + 1])), float(self.t[i1] - self.t[i0])
 
+    def contact_intervals(self):
+        """[(start s, end s), ...] of the phases with a contact force; the last may run to the end."""
+        on = np.concatenate([[0], (self.force > 0).astype(int), [0]])
+        d = np.diff(on)
+        starts, ends = np.nonzero(d == 1)[0], np.nonzero(d == -1)[0]
+        t = np.concatenate([self.t, [self.t[-1]]])
+        # a phase starts at the record before the first positive force (the touch) and ends at the first zero
+        return [(float(t[max(a - 1, 0)]), float(t[b])) for a, b in zip(starts, ends)]
+
     def contacts(self):
         """Number of separate contact phases."""
-        on = (self.force > 0).astype(int)
-        return int(np.sum(np.diff(on) == 1) + on[0])
+        return len(self.contact_intervals())
 
     def row(self):
         f, d = self.first_peak()
@@ -83,7 +91,7 @@ class CollisionSystem:
     """Both ships and the contact: the right-hand side of the whole system."""
 
     def __init__(self, case: CollisionCase, test: CollisionTest, tank_model="linear", *, contact="foam",
-                 log_decrement=None, coupling=None):
+                 log_decrement=None, coupling=None, sway_drag=True):
         if tank_model not in TANK_MODELS:
             raise ValueError(f"tank model must be one of {', '.join(TANK_MODELS)}; got {tank_model!r}")
         self.case, self.test = case, test
@@ -100,8 +108,8 @@ class CollisionSystem:
                                                    log_decrement=delta, g=case.g))
         cat = lambda a: np.concatenate([getattr(m, a) for m in self.modes]) if self.modes else ()
         self.A = ShipBody(sa, case.rho, case.g, slosh_mass=cat("mass"), slosh_stiffness=cat("stiffness"),
-                          slosh_damping=cat("damping"), coupling=coupling)
-        self.B = ShipBody(sb, case.rho, case.g, coupling=coupling)
+                          slosh_damping=cat("damping"), coupling=coupling, sway_drag=sa.sway_drag * sway_drag)
+        self.B = ShipBody(sb, case.rho, case.g, coupling=coupling, sway_drag=sb.sway_drag * sway_drag)
         self.contact = FoamContact(case.bulb, contact)
         self.z0 = (sa.kg - sa.draught, sb.kg - sb.draught)
         self.tip = np.array([0.5 * sa.length - sa.lcg, 0.0, case.bulb.height_above_base - sa.kg])
@@ -186,15 +194,16 @@ class _Recorder:
 
 
 def run_collision(case: CollisionCase, test: CollisionTest, tank_model="linear", *, contact="foam",
-                  log_decrement=None, coupling=None, duration=None, progress=None) -> CollisionResult:
+                  log_decrement=None, coupling=None, duration=None, sway_drag=True, progress=None) -> CollisionResult:
     """One test of the case with the striking ship's tanks as `linear` mass-spring modes, `vof`
-    sections or `rigid` masses (a dry test has its water as fixed masses whatever the model)."""
+    sections or `rigid` masses (a dry test has its water as fixed masses whatever the model).
+    sway_drag=False leaves out the hulls' cross-flow drag (a closed mechanical system)."""
     if not test.wet:
         tank_model = "rigid"
     system = CollisionSystem(case, test, tank_model if tank_model != "vof" else "rigid", contact=contact,
-                             log_decrement=log_decrement, coupling=coupling)
+                             log_decrement=log_decrement, coupling=coupling, sway_drag=sway_drag)
     duration = case.simulation.duration if duration is None else duration
-    settings = {"contact": contact, "coupling": system.A.coupling, "duration_s": duration,
+    settings = {"contact": contact, "coupling": system.A.coupling, "duration_s": duration, "sway_drag": sway_drag,
                 "log_decrement": system.decrements}
     y0 = system.initial_state()
     if tank_model != "vof":

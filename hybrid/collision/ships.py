@@ -18,6 +18,9 @@ the velocity terms:
 - "seed": eq. A.5 as printed, diag(m_i) (Omega x u) and Omega x (I Omega), which conserves
   neither when the added masses differ between directions.
 
+Sway drag: the cross-flow drag of the hull, 1/2 rho C_D L T |v| v, the one dissipative
+hydrodynamic force kept (radiation damping and resistance are left out).
+
 Hydrostatics: linear springs on heave, roll and pitch (potential 1/2 C (z^2, phi^2, theta^2)),
 applied as generalised forces through the Euler-rate map, so the potential is exact.
 """
@@ -53,7 +56,7 @@ class ShipBody:
     """One ship: its constant generalised mass matrix over (nu, s'), springs and dampers."""
 
     def __init__(self, model: ShipModel, rho, g, *, slosh_mass=(), slosh_stiffness=(), slosh_damping=(),
-                 coupling="kirchhoff"):
+                 coupling="kirchhoff", sway_drag=0.0):
         if coupling not in ("kirchhoff", "seed"):
             raise ValueError(f"coupling must be 'kirchhoff' or 'seed', got {coupling!r}")
         self.model, self.coupling = model, coupling
@@ -69,6 +72,8 @@ class ShipBody:
         M[6:, 6:] = np.diag(self.m_n)
         self.M, self.M_inv = M, np.linalg.inv(M)
         self.restoring = model.restoring(rho, g)
+        # cross-flow drag of the hull moving sideways, 1/2 rho C_D L T |v| v (N s^2/m^2 here)
+        self.sway_drag = 0.5 * rho * sway_drag * model.length * model.draught
         self.size = 12 + 2 * self.J
 
     def split(self, y):
@@ -86,7 +91,7 @@ class ShipBody:
 
     def derivative(self, y, z0, force, moment):
         """dy/dt for the external force and moment (ship axes, about G); z0 the still-water
-        height of G. Also returns the slosh dampers' dissipated power."""
+        height of G. Also returns the power dissipated by the slosh dampers and the sway drag."""
         R, eul, nu, s, sd = self.split(y)
         u, om = nu[:3], nu[3:]
         T = rotation(eul)
@@ -104,6 +109,8 @@ class ShipBody:
             rhs[:3] = f - d[:3] * cross(om, u)
             rhs[3:6] = g - cross(om, d[3:6] * om)
         rhs[6:] = -self.k_n * s - self.c_n * sd
+        drag = self.sway_drag * abs(nu[1]) * nu[1]
+        rhs[1] -= drag
         zdot = self.M_inv @ rhs
         dy = np.empty_like(y)
         dy[0:3] = T @ u
@@ -111,7 +118,7 @@ class ShipBody:
         dy[6:12] = zdot[:6]
         dy[12:12 + self.J] = sd
         dy[12 + self.J:] = zdot[6:]
-        return dy, float(np.sum(self.c_n * sd**2))
+        return dy, float(np.sum(self.c_n * sd**2) + drag * nu[1])
 
     def energy(self, y, z0):
         """Kinetic plus potential (hydrostatic and sloshing springs), J."""
