@@ -42,12 +42,14 @@ def test_steady_acceleration_dalembert(ax):
     assert fitted == pytest.approx(slope, rel=0.01, abs=1e-4)
 
 
-def test_volume_exact_and_fraction_bounded_in_violent_sloshing():
-    """Large resonant sway and roll: the liquid volume to round-off, 0 <= c <= 1."""
+@pytest.mark.parametrize("poisson", ["banded", "multigrid"])
+def test_volume_exact_and_fraction_bounded_in_violent_sloshing(poisson):
+    """Large resonant sway and roll: the liquid volume to round-off, 0 <= c <= 1, with the direct
+    pressure solve and with multigrid-CG (iterated to its round-off floor, 1e-13 of the residual)."""
     b, h = 1.0, 0.3
     k = np.pi / b
     w1 = np.sqrt(9.81 * k * np.tanh(k * h))
-    t = Tank(b, 0.6, h, cells=(32, 20))
+    t = Tank(b, 0.6, h, cells=(32, 20), poisson=poisson)
     v0 = t.liquid_volume()
     dt = 0.01
     lo, hi = 0.0, 1.0

@@ -11,6 +11,7 @@ Viscous term: div(mu (grad u + grad u^T)) with no-slip walls (mirror ghosts).
 """
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
 
@@ -113,17 +114,21 @@ def viscous_forces(u, v, mu_c, dx, dy, fu, fv, slip):
     """fu, fv: div(mu (grad u + grad u^T)) at the x- and y-faces (N/m^3); walls no-slip, or
     free-slip (zero shear stress) when slip is True."""
     n0, n1 = mu_c.shape
-    # shear stress at the cell corners (f, g), f in 0..n0, g in 0..n1
+    # shear stress at the cell corners (f, g), f in 0..n0, g in 0..n1, each once
+    txy = np.empty((n0 + 1, n1 + 1))
+    for f in range(n0 + 1):
+        for g in range(n1 + 1):
+            txy[f, g] = _txy(u, v, mu_c, f, g, dx, dy, slip)
     for f in range(1, n0):
         for j in range(n1):
             txx_r = 2.0 * mu_c[f, j] * (u[f + 1, j] - u[f, j]) / dx
             txx_l = 2.0 * mu_c[f - 1, j] * (u[f, j] - u[f - 1, j]) / dx
-            fu[f, j] = (txx_r - txx_l) / dx + (_txy(u, v, mu_c, f, j + 1, dx, dy, slip) - _txy(u, v, mu_c, f, j, dx, dy, slip)) / dy
+            fu[f, j] = (txx_r - txx_l) / dx + (txy[f, j + 1] - txy[f, j]) / dy
     for i in range(n0):
         for g in range(1, n1):
             tyy_t = 2.0 * mu_c[i, g] * (v[i, g + 1] - v[i, g]) / dy
             tyy_b = 2.0 * mu_c[i, g - 1] * (v[i, g] - v[i, g - 1]) / dy
-            fv[i, g] = (tyy_t - tyy_b) / dy + (_txy(u, v, mu_c, i + 1, g, dx, dy, slip) - _txy(u, v, mu_c, i, g, dx, dy, slip)) / dx
+            fv[i, g] = (tyy_t - tyy_b) / dy + (txy[i + 1, g] - txy[i, g]) / dx
 
 
 @njit(cache=True)

@@ -9,19 +9,22 @@ divergence-free to round-off, which the VOF advection needs to conserve volume e
 - banded Cholesky (LAPACK pbtrf through scipy) with the cells numbered along the shorter side,
   bandwidth b = min(n0, n1): N b^2 operations, no fill-in to find. Fastest for the tank grids
   of a coupled run (24 x 17 to about 100 x 70);
-- sparse LU (SuperLU, minimum degree on A + A^T) for wide grids, where the band is wasteful.
+- conjugate gradients preconditioned by an aggregation multigrid V-cycle (vof2d.multigrid),
+  iterated to its round-off floor (relative residual 1e-14 to 4e-13): for wide grids, where the
+  band is wasteful. 4.4 ms at 100 x 70 and 15.5 ms at 190 x 130 (13-14 iterations), against
+  10.3 / 66.8 ms banded and 17.4 / 80.5 ms sparse LU;
+- sparse LU (SuperLU, minimum degree on A + A^T), the direct solve for wide grids, on request.
 """
 from __future__ import annotations
 
 import numpy as np
 from scipy.linalg import cho_solve_banded, cholesky_banded
 
-# Largest shorter side solved banded. Single-threaded the band is the faster up to 190 x 130
-# (67 vs 80 ms) and 100 x 70 (10 vs 17 ms), 6x at 24 x 17; it is kept to the coupled runs' grids
-# because the forced-roll check at 100 x 70 and 1.5 w1 moves from -2.8 % (LU) to +6.2 % (band)
-# in the wall-column elevation although the two pressure gradients agree to 3e-10 at every
-# sub-step: that check is sensitive to grid-scale round-off (an open defect of the VOF, not of
-# either solve).
+# Largest shorter side solved banded; multigrid-CG beyond. Single-threaded: 0.29 vs 0.51 ms at
+# 24 x 17, 1.4 vs 1.2 ms at 48 x 34. (The forced-roll check at 100 x 70 and 1.5 w1 moved from
+# -2.8 % with the LU to +6.2 % with the band: round-off in the largest velocity changes the CFL
+# sub-step count of some coupling steps and with it the first-order time error; with the
+# sub-step held fixed the two solves agree to 0.1 %. benchmarks/README.md has the figures.)
 BANDED_MAX = 64
 
 
@@ -69,17 +72,24 @@ def _banded(bu, bv, k):
 
 
 class PressureSolver:
-    """solve(bu, bv, rhs, k) -> p with A p = rhs, p_k = 0 (rhs_k is ignored)."""
+    """solve(bu, bv, rhs, k, guess=None) -> p with A p = rhs, p_k = 0 (rhs_k is ignored; the
+    iterative solve starts from guess, e.g. the last sub-step's pressure)."""
 
     def __init__(self, n0, n1, method="auto"):
         if method == "auto":
-            method = "banded" if min(n0, n1) <= BANDED_MAX else "lu"
-        if method not in ("banded", "lu"):
-            raise ValueError(f"method must be 'auto', 'banded' or 'lu', got {method!r}")
+            method = "banded" if min(n0, n1) <= BANDED_MAX else "multigrid"
+        if method not in ("banded", "lu", "multigrid"):
+            raise ValueError(f"method must be 'auto', 'banded', 'lu' or 'multigrid', got {method!r}")
         self.method, self.n0, self.n1 = method, n0, n1
         self.transpose = n1 > n0           # number along the shorter side
+        if method == "multigrid":
+            from .multigrid import AggregationMultigrid
+            self._mg = AggregationMultigrid(n0, n1)
 
-    def solve(self, bu, bv, rhs, k):
+    def solve(self, bu, bv, rhs, k, guess=None):
+        if self.method == "multigrid":
+            # zero mean instead of p_k = 0 (the caller removes the mean); the guess is a start
+            return self._mg.solve(bu, bv, rhs, guess)
         if self.method == "lu":
             return self._lu(bu, bv, rhs, k)
         if self.transpose:

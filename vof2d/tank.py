@@ -5,9 +5,10 @@ One sub-step:
   2. momentum transported by the mass fluxes made of them (vof2d.momentum);
   3. viscous stresses, the rotational body forces (vof2d.frame) and the uniform one as a
      well-balanced interface force (vof2d.gravity), explicit;
-  4. projection with the variable-density operator div((1/rho) grad p), solved directly
-     (vof2d.poisson: banded Cholesky, or sparse LU on wide grids): the new velocity is
-     divergence-free to round-off, so step 1 conserves volume exactly.
+  4. projection with the variable-density operator div((1/rho) grad p), solved to round-off
+     (vof2d.poisson: banded Cholesky on the coupled runs' grids, multigrid-preconditioned CG
+     beyond, sparse LU on request): the new velocity is divergence-free to round-off, so step 1
+     conserves volume exactly.
      (Dodd & Ferrante's constant-coefficient split with an exact DCT solve was tried first:
      at 1000:1 its error is (rho_l/rho_g)(h w)^2, 55 % on the first sloshing frequency at 50
      cells, blow-up at 100.)
@@ -221,7 +222,7 @@ class Tank:
         k = int(np.argmin(self.vof.c))
         bu = 1.0 / ru[1:-1] / self.dx**2
         bv = 1.0 / rv[:, 1:-1] / self.dy**2
-        p = self._poisson.solve(bu, bv, self._div(us, vs) / h, k)
+        p = self._poisson.solve(bu, bv, self._div(us, vs) / h, k, self.p)
         p -= p.mean()
         gxp, gyp = self._grad(p)
         self.u = us - h * gxp / ru
