@@ -7,7 +7,6 @@ read back, so a second call only rewrites the page), then the decrement sensitiv
 from __future__ import annotations
 
 import argparse
-import shutil
 from pathlib import Path
 
 import numpy as np
