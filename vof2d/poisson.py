@@ -8,7 +8,7 @@ divergence-free to round-off, which the VOF advection needs to conserve volume e
 
 - banded Cholesky (LAPACK pbtrf through scipy) with the cells numbered along the shorter side,
   bandwidth b = min(n0, n1): N b^2 operations, no fill-in to find. Fastest for the tank grids
-  of a coupled run (24 x 17 to about 100 x 70);
+  of a coupled run (24 x 17 to 48 x 34);
 - conjugate gradients preconditioned by an aggregation multigrid V-cycle (vof2d.multigrid),
   iterated to its round-off floor (relative residual 1e-14 to 4e-13): for wide grids, where the
   band is wasteful. 4.4 ms at 100 x 70 and 15.5 ms at 190 x 130 (13-14 iterations), against
