@@ -42,6 +42,34 @@ def test_steady_acceleration_dalembert(ax):
     assert fitted == pytest.approx(slope, rel=0.01, abs=1e-4)
 
 
+def test_settles_from_a_level_start_under_a_ramped_acceleration():
+    """From a level surface, the acceleration ramped smoothly to 0.6 m/s^2 over 15 natural periods
+    and held: the surface settles at the slope -a/g within 1 %, the wall force is m(g - a) within
+    0.5 % and the liquid's currents stay under 1e-3 sqrt(g h). (Not yet met: at the interface
+    faces 3e-3 m/s remain, 1.7x that limit; they do not decay while the acceleration is held.)"""
+    g, h, b, ax = 9.81, 0.3, 1.0, 0.6
+    k = np.pi / b
+    period = 2 * np.pi / np.sqrt(g * k * np.tanh(k * h))
+    ramp = 15 * period
+
+    def motion(tt):
+        s = min(tt / ramp, 1.0)
+        return TankMotion(a_origin=(ax * s**3 * (10 - 15 * s + 6 * s * s), 0.0))
+    t = Tank(b, 0.6, h, cells=(40, 24))
+    while t.t < ramp + 2 * period:
+        loads = t.advance(0.01, motion(t.t), motion(t.t + 0.01))
+    x = t.x_c[5:-5]
+    assert np.polyfit(x, t.surface_elevation(x), 1)[0] == pytest.approx(-ax / g, rel=0.01)
+    mass = 1000.0 * h * b + 1.0 * (0.6 - h) * b
+    assert loads.force_x == pytest.approx(-mass * ax, rel=5e-3)
+    assert loads.force_y == pytest.approx(-mass * g, rel=5e-3)
+    c = t.vof.c
+    cu = 0.5 * (np.vstack([c[:1], c]) + np.vstack([c, c[-1:]]))
+    cv = 0.5 * (np.hstack([c[:, :1], c]) + np.hstack([c, c[:, -1:]]))
+    assert np.max(np.abs(t.u[cu > 0.99])) < 1e-3 * np.sqrt(g * h)
+    assert np.max(np.abs(t.v[cv > 0.99])) < 1e-3 * np.sqrt(g * h)
+
+
 @pytest.mark.parametrize("poisson", ["banded", "multigrid"])
 def test_volume_exact_and_fraction_bounded_in_violent_sloshing(poisson):
     """Large resonant sway and roll: the liquid volume to round-off, 0 <= c <= 1, with the direct
