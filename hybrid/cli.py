@@ -230,6 +230,7 @@ def cmd_collide(args):
     from tqdm import tqdm
 
     from .collision import load_collision_case, run_collision
+    from .collision.case import dry_twin
     from .collision.report import (format_table, load_result, plot_energy_ratio, plot_pair, result_path, save_result,
                                    table_rows, wet_to_dry, write_table)
 
@@ -276,7 +277,7 @@ def cmd_collide(args):
     by = {r.test: r for r in results}
     pair = args.pair or ("S1-V7" if "S1-V7" in by else None)
     for r in results:
-        twin = ("N" + r.test[1:]) if r.test.startswith("S") else None
+        twin = dry_twin(r.test)
         if twin and (pair is None or r.test == pair) and any(t.name == twin for t in case.tests):
             dry = by.get(twin) or one(case.test(twin), "rigid")[0]
             print(plot_pair(out / f"force_{r.test}_{twin}_{args.tank}.png", r, dry))

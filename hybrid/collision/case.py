@@ -2,7 +2,6 @@
 its tanks, the bulb and foam, and the test matrix (Tables C1 and C2). See cases/README.md."""
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -97,10 +96,11 @@ class CollisionTest:
     def mass(self):
         return self.lightship_mass + sum(self.water)
 
-    @property
-    def twin(self):
-        """The dry test with the same masses and speed (S1-V7 -> N1-V7)."""
-        return ("N" + self.name[1:]) if self.name.startswith("S") else None
+
+
+def dry_twin(name):
+    """The dry test with the same masses and speed as a wet one (S1-V7 -> N1-V7), else None."""
+    return ("N" + name[1:]) if name.startswith("S") else None
 
 
 @dataclass(frozen=True)
@@ -133,7 +133,6 @@ class CollisionCase:
     path: Path
     rho: float
     g: float
-    striking: ShipModel            # dimensions only: its mass properties come from the loading
     struck: ShipModel
     loadings: dict                 # name -> ShipModel of the striking ship
     tank_length: float
@@ -163,8 +162,9 @@ class CollisionCase:
 
 
 def _ship(t, name, dims=None):
-    length = t.get("length", float, dims.length if dims else ..., positive=True)
-    breadth = t.get("breadth", float, dims.breadth if dims else ..., positive=True)
+    """A ShipModel from its table; dims: (length, breadth) defaults, the striking ship's."""
+    length = t.get("length", float, dims[0] if dims else ..., positive=True)
+    breadth = t.get("breadth", float, dims[1] if dims else ..., positive=True)
     draught = t.get("draught", float, ..., positive=True)
     mass = t.get("mass", float, ..., positive=True)
     kg = t.get("KG", float, ..., positive=True)
@@ -194,14 +194,14 @@ def load_collision_case(path) -> CollisionCase:
     length = s.get("length", float, ..., positive=True)
     breadth = s.get("breadth", float, ..., positive=True)
     s.done()
-    striking = ShipModel("striking", length, breadth, math.nan, math.nan, math.nan, 0.0, (1, 1, 1), (0,) * 6)
+    dims = (length, breadth)
     b = root.table("struck")
     struck = _ship(b, "struck", None)
     b.done()
     loadings = {}
     for t in root.tables("loadings"):
         nm = t.get("name", str)
-        loadings[nm] = _ship(t, nm, striking)
+        loadings[nm] = _ship(t, nm, dims)
         t.done()
     if not loadings:
         raise CaseError(f"{path}: [[loadings]]: none given; add the striking ship's mass properties (Table 1)")
@@ -251,5 +251,5 @@ def load_collision_case(path) -> CollisionCase:
     if not tests:
         raise CaseError(f"{path}: [[tests]]: none given")
     root.done()
-    return CollisionCase(name, path, rho, g, striking, struck, loadings, tank_length, tank_height, tank_x, bulb,
+    return CollisionCase(name, path, rho, g, struck, loadings, tank_length, tank_height, tank_x, bulb,
                          sloshing, sim, tuple(tests))

@@ -10,6 +10,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
+from .case import dry_twin
 from .run import CollisionResult
 
 COLUMNS = ("test", "E_D_J", "E_D_over_E_K0", "max_penetration_m", "first_peak_force_N", "first_peak_duration_s")
@@ -99,7 +100,7 @@ def wet_to_dry(rows):
     by = {r["test"]: r for r in rows}
     out = []
     for r in rows:
-        twin = ("N" + r["test"][1:]) if r["test"].startswith("S") else None
+        twin = dry_twin(r["test"])
         if twin in by:
             d = by[twin]
             out.append((r["test"], twin, r["E_D_J"] / d["E_D_J"], r["E_D_over_E_K0"] / d["E_D_over_E_K0"]))
