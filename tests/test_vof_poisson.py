@@ -30,3 +30,31 @@ def test_multigrid_agrees_with_the_direct_solve(cells, dims):
     assert np.max(np.abs(apply(p, bu, bv) - rhs)) < 1e-11 * np.max(np.abs(rhs))
     # aggregation with the over-corrected coarse step: 11-14 iterations from 24 x 17 to 190 x 130
     assert mg.iterations <= 16
+
+
+def test_close_divergence_leaves_round_off_and_changes_little():
+    """A projected velocity with a solve's leftover divergence (here 1e-9 of the velocity scale
+    over a cell, random) is made divergence-free to round-off, walls untouched, and changed only
+    by the order of that leftover."""
+    from vof2d.poisson import close_divergence
+
+    n0, n1, dx, dy = 100, 70, 0.01, 0.01
+    rng = np.random.default_rng(1)
+    psi = rng.standard_normal((n0 + 1, n1 + 1))          # a streamfunction: exactly solenoidal field
+    u = (psi[:, 1:] - psi[:, :-1]) / dy
+    v = -(psi[1:, :] - psi[:-1, :]) / dx
+    u[0], u[-1], v[:, 0], v[:, -1] = 0.0, 0.0, 0.0, 0.0  # walls: divergence now at the boundary cells
+    div = lambda u, v: (u[1:] - u[:-1]) / dx + (v[:, 1:] - v[:, :-1]) / dy
+    base_u, base_v = u.copy(), v.copy()
+    close_divergence(base_u, base_v, dx, dy)             # the solenoidal, wall-tight reference
+    scale = np.max(np.abs(base_u)) / dx
+    assert np.max(np.abs(div(base_u, base_v))) < 1e-13 * scale
+    noisy_u = base_u + 1e-9 * np.max(np.abs(base_u)) * rng.standard_normal(u.shape)
+    noisy_u[0], noisy_u[-1] = 0.0, 0.0
+    assert np.max(np.abs(div(noisy_u, base_v))) > 1e-10 * scale
+    fixed_u, fixed_v = noisy_u.copy(), base_v.copy()
+    close_divergence(fixed_u, fixed_v, dx, dy)
+    assert np.max(np.abs(div(fixed_u, fixed_v))) < 1e-13 * scale
+    assert np.all(fixed_u[0] == 0) and np.all(fixed_u[-1] == 0) and np.all(fixed_v[:, 0] == 0) and np.all(fixed_v[:, -1] == 0)
+    change = max(np.max(np.abs(fixed_u - noisy_u)), np.max(np.abs(fixed_v - base_v)))
+    assert change < 1e-6 * np.max(np.abs(base_u))

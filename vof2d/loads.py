@@ -17,6 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 
 @dataclass(frozen=True)
@@ -28,34 +29,64 @@ class Loads:
     t: float              # s
 
 
+@njit(cache=True)
+def _face_moments(c, u, v, rl, rg, x_f, y_c, x_c, y_f, px, py):
+    """(sum rho_f u, sum rho_f v, sum (x - px) rho_f v - (y - py) rho_f u) over the faces, with the
+    face densities the averages of their two cells' (a wall face: its one cell's)."""
+    n0, n1 = c.shape
+    sx = sy = sh = 0.0
+    for f in range(n0 + 1):
+        for j in range(n1):
+            cf = 0.5 * (c[max(f - 1, 0), j] + c[min(f, n0 - 1), j])
+            m = (rg + (rl - rg) * cf) * u[f, j]
+            sx += m
+            sh -= (y_c[j] - py) * m
+    for i in range(n0):
+        for g in range(n1 + 1):
+            cf = 0.5 * (c[i, max(g - 1, 0)] + c[i, min(g, n1 - 1)])
+            m = (rg + (rl - rg) * cf) * v[i, g]
+            sy += m
+            sh += (x_c[i] - px) * m
+    return sx, sy, sh
+
+
+@njit(cache=True)
+def _mass_moments(c, rl, rg, x_c, y_c, px, py):
+    """(sum rho, sum rho (x - px), sum rho (y - py)) over the cells."""
+    n0, n1 = c.shape
+    m = mx = my = 0.0
+    for i in range(n0):
+        for j in range(n1):
+            r = rg + (rl - rg) * c[i, j]
+            m += r
+            mx += r * (x_c[i] - px)
+            my += r * (y_c[j] - py)
+    return m, mx, my
+
+
 def momenta(tank):
     """(P_x, P_y, H_z): the fluid's momentum and angular momentum about moment_centre, per metre."""
-    ru, rv = tank._face_densities(tank.density())
     vol = tank.dx * tank.dy
     px, py = tank.moment_centre
-    mu = ru * tank.u * vol
-    mv = rv * tank.v * vol
-    hz = np.sum((tank.x_c[:, None] - px) * mv) - np.sum((tank.y_c[None, :] - py) * mu)
-    return float(mu.sum()), float(mv.sum()), float(hz)
+    sx, sy, sh = _face_moments(tank.vof.c, tank.u, tank.v, tank.liquid.density, tank.gas.density,
+                               tank.x_f, tank.y_c, tank.x_c, tank.y_f, px, py)
+    return sx * vol, sy * vol, sh * vol
 
 
 def body_force_loads(tank, motion):
     """(F_x, F_y, M_z) of the body force on the whole fluid (N/m, N m/m)."""
     gx, gy = motion.uniform_acceleration(tank.g)
     vol = tank.dx * tank.dy
-    rho = tank.density()
-    mass = float(rho.sum()) * vol
     px, py = tank.moment_centre
-    xm = float(np.sum(rho * (tank.x_c[:, None] - px))) * vol      # first moments of mass
-    ym = float(np.sum(rho * (tank.y_c[None, :] - py))) * vol
+    m, xm, ym = _mass_moments(tank.vof.c, tank.liquid.density, tank.gas.density, tank.x_c, tank.y_c, px, py)
+    mass, xm, ym = m * vol, xm * vol, ym * vol            # mass and its first moments
     fx, fy, mz = mass * gx, mass * gy, xm * gy - ym * gx
     if motion.phi_dot != 0.0 or motion.phi_ddot != 0.0:
-        ru, rv = tank._face_densities(rho)
         fu, fv = tank._rotation_force(motion)
-        fx += float(np.sum(ru * fu)) * vol
-        fy += float(np.sum(rv * fv)) * vol
-        mz += (float(np.sum((tank.x_c[:, None] - px) * rv * fv))
-               - float(np.sum((tank.y_c[None, :] - py) * ru * fu))) * vol
+        # the face momenta's sums with the per-unit-mass force in place of the velocity
+        sx, sy, sh = _face_moments(tank.vof.c, fu, fv, tank.liquid.density, tank.gas.density,
+                                   tank.x_f, tank.y_c, tank.x_c, tank.y_f, px, py)
+        fx, fy, mz = fx + sx * vol, fy + sy * vol, mz + sh * vol
     return fx, fy, mz
 
 

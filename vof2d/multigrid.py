@@ -36,18 +36,27 @@ def _coarsen(bx, by, cx, cy):
 
 
 @njit(cache=True)
-def _diagonal(bx, by, d):
+def _inverse_diagonal(bx, by, d):
     n0, n1 = d.shape
     for i in range(n0):
         for j in range(n1):
-            d[i, j] = bx[i, j] + bx[i + 1, j] + by[i, j] + by[i, j + 1]
+            d[i, j] = 1.0 / (bx[i, j] + bx[i + 1, j] + by[i, j] + by[i, j + 1])
 
 
 @njit(cache=True)
-def _apply(bx, by, dg, p, out):
+def _setup(bxs, bys, idgs):
+    """The coarse levels' coefficients and every level's inverse diagonal, from the finest's."""
+    for lv in range(1, len(bxs)):
+        _coarsen(bxs[lv - 1], bys[lv - 1], bxs[lv], bys[lv])
+    for lv in range(len(bxs)):
+        _inverse_diagonal(bxs[lv], bys[lv], idgs[lv])
+
+
+@njit(cache=True)
+def _apply(bx, by, idg, p, out):
     """out = -div(b grad p) on the interior of the haloed arrays, as differences (a pressure of
     1e5 Pa with 1 Pa variations would lose five digits in d p - sum b p_nb)."""
-    n0, n1 = dg.shape
+    n0, n1 = idg.shape
     for i in range(n0):
         for j in range(n1):
             c = p[i + 1, j + 1]
@@ -56,12 +65,12 @@ def _apply(bx, by, dg, p, out):
 
 
 @njit(cache=True)
-def _gs(bx, by, dg, p, f, colour):
-    n0, n1 = dg.shape
+def _gs(bx, by, idg, p, f, colour):
+    n0, n1 = idg.shape
     for i in range(n0):
         for j in range((i + colour) % 2, n1, 2):
             p[i + 1, j + 1] = (f[i + 1, j + 1] + bx[i, j] * p[i, j + 1] + bx[i + 1, j] * p[i + 2, j + 1]
-                               + by[i, j] * p[i + 1, j] + by[i, j + 1] * p[i + 1, j + 2]) / dg[i, j]
+                               + by[i, j] * p[i + 1, j] + by[i, j + 1] * p[i + 1, j + 2]) * idg[i, j]
 
 
 @njit(cache=True)
@@ -93,38 +102,38 @@ def _coarse_inverse(bx, by):
 
 
 @njit(cache=True)
-def _vcycle(bxs, bys, dgs, es, fs, rs, cinv, sweeps, over):
+def _vcycle(bxs, bys, idgs, es, fs, rs, cinv, sweeps, over):
     L = len(es) - 1
     for lv in range(L):
-        bx, by, dg, e, f, r = bxs[lv], bys[lv], dgs[lv], es[lv], fs[lv], rs[lv]
+        bx, by, idg, e, f, r = bxs[lv], bys[lv], idgs[lv], es[lv], fs[lv], rs[lv]
         e[:] = 0.0
         for _ in range(sweeps):
-            _gs(bx, by, dg, e, f, 0)
-            _gs(bx, by, dg, e, f, 1)
-        _apply(bx, by, dg, e, r)
+            _gs(bx, by, idg, e, f, 0)
+            _gs(bx, by, idg, e, f, 1)
+        _apply(bx, by, idg, e, r)
         fc = fs[lv + 1]
         fc[:] = 0.0
-        n0, n1 = dg.shape
+        n0, n1 = idg.shape
         for i in range(n0):
             for j in range(n1):
                 fc[i // 2 + 1, j // 2 + 1] += f[i + 1, j + 1] - r[i + 1, j + 1]
     fc, ec = fs[L], es[L]
-    m1 = dgs[L].shape[1]
+    m1 = idgs[L].shape[1]
     for m in range(cinv.shape[0]):
         s = 0.0
         for q in range(cinv.shape[1]):
             s += cinv[m, q] * fc[q // m1 + 1, q % m1 + 1]
         ec[m // m1 + 1, m % m1 + 1] = s
     for lv in range(L - 1, -1, -1):
-        bx, by, dg, e, f = bxs[lv], bys[lv], dgs[lv], es[lv], fs[lv]
+        bx, by, idg, e, f = bxs[lv], bys[lv], idgs[lv], es[lv], fs[lv]
         ecs = es[lv + 1]
-        n0, n1 = dg.shape
+        n0, n1 = idg.shape
         for i in range(n0):
             for j in range(n1):
                 e[i + 1, j + 1] += over * ecs[i // 2 + 1, j // 2 + 1]
         for _ in range(sweeps):
-            _gs(bx, by, dg, e, f, 1)
-            _gs(bx, by, dg, e, f, 0)
+            _gs(bx, by, idg, e, f, 1)
+            _gs(bx, by, idg, e, f, 0)
 
 
 @njit(cache=True)
@@ -146,27 +155,27 @@ def _dot(a, b):
 
 
 @njit(cache=True)
-def _pcg(bxs, bys, dgs, es, fs, rs, cinv, b, x0, tol, max_iter, sweeps, over, accept):
+def _pcg(bxs, bys, idgs, es, fs, rs, cinv, b, x0, tol, max_iter, sweeps, over, accept):
     """(p haloed, iterations, relative residual); iterations = -1 if neither tol was reached nor
     the residual stalled below accept (round-off: no halving in 5 iterations)."""
-    bx, by, dg = bxs[0], bys[0], dgs[0]
-    n = dg.size
+    bx, by, idg = bxs[0], bys[0], idgs[0]
+    n = idg.size
     bnorm = np.sqrt(_dot(b, b))
     p = x0.copy()
     if bnorm == 0.0:
         return np.zeros_like(b), 0, 0.0
     q = np.zeros_like(b)
-    _apply(bx, by, dg, p, q)
+    _apply(bx, by, idg, p, q)
     r = b - q
     fs[0][:] = r
-    _vcycle(bxs, bys, dgs, es, fs, rs, cinv, sweeps, over)
+    _vcycle(bxs, bys, idgs, es, fs, rs, cinv, sweeps, over)
     z = es[0].copy()
     _zero_mean(z, n)
     d = z.copy()
     rz = _dot(r, z)
     mark, since = 1.0, 0
     for it in range(1, max_iter + 1):
-        _apply(bx, by, dg, d, q)
+        _apply(bx, by, idg, d, q)
         alpha = rz / _dot(d, q)
         p += alpha * d
         r -= alpha * q
@@ -179,7 +188,7 @@ def _pcg(bxs, bys, dgs, es, fs, rs, cinv, b, x0, tol, max_iter, sweeps, over, ac
             _zero_mean(p, n)
             return p, it, res
         fs[0][:] = r
-        _vcycle(bxs, bys, dgs, es, fs, rs, cinv, sweeps, over)
+        _vcycle(bxs, bys, idgs, es, fs, rs, cinv, sweeps, over)
         z[:] = es[0]
         _zero_mean(z, n)
         rz_old = rz
@@ -206,32 +215,31 @@ class AggregationMultigrid:
             a, b = shapes[-1]
             shapes.append(((a + 1) // 2, (b + 1) // 2))
         self.shapes = shapes
-        self.bx, self.by, self.dg, self.e, self.f, self.r = List(), List(), List(), List(), List(), List()
+        self.bx, self.by, self.idg, self.e, self.f, self.r = List(), List(), List(), List(), List(), List()
         for a, b in shapes:
             self.bx.append(np.zeros((a + 1, b)))
             self.by.append(np.zeros((a, b + 1)))
-            self.dg.append(np.zeros((a, b)))
+            self.idg.append(np.zeros((a, b)))
             for lst in (self.e, self.f, self.r):
                 lst.append(np.zeros((a + 2, b + 2)))
+        # plain references to the arrays a solve fills (a typed list's item costs 4 us from Python)
+        self._bx0, self._by0, self._bxc, self._byc = self.bx[0], self.by[0], self.bx[-1], self.by[-1]
         self._b = np.zeros((n0 + 2, n1 + 2))
         self._x0 = np.zeros((n0 + 2, n1 + 2))
         self.iterations = 0
         self.solves = 0
 
     def solve(self, bu, bv, rhs, guess=None):
-        self.bx[0][1:-1] = bu
-        self.by[0][:, 1:-1] = bv
-        for lv in range(1, len(self.shapes)):
-            _coarsen(self.bx[lv - 1], self.by[lv - 1], self.bx[lv], self.by[lv])
-        for lv in range(len(self.shapes)):
-            _diagonal(self.bx[lv], self.by[lv], self.dg[lv])
-        cinv = _coarse_inverse(self.bx[-1], self.by[-1])
+        self._bx0[1:-1] = bu
+        self._by0[:, 1:-1] = bv
+        _setup(self.bx, self.by, self.idg)
+        cinv = _coarse_inverse(self._bxc, self._byc)
         b = self._b
         b[1:-1, 1:-1] = rhs.mean() - rhs            # the positive operator's right-hand side, consistent
         x0 = self._x0
         # the last sub-step's pressure is a good start (-A x = -rhs: x is the pressure itself)
         x0[1:-1, 1:-1] = 0.0 if guess is None else guess - guess.mean()
-        p, it, res = _pcg(self.bx, self.by, self.dg, self.e, self.f, self.r, cinv, b, x0, self.tol, self.max_iter,
+        p, it, res = _pcg(self.bx, self.by, self.idg, self.e, self.f, self.r, cinv, b, x0, self.tol, self.max_iter,
                           self.sweeps, self.over, self.accept)
         if it < 0:
             raise RuntimeError(f"pressure multigrid-CG did not reach {self.tol:g} in {self.max_iter} iterations "

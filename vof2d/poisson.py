@@ -18,6 +18,7 @@ divergence-free to round-off, which the VOF advection needs to conserve volume e
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 from scipy.linalg import cho_solve_banded, cholesky_banded
 
 # Largest shorter side solved banded; multigrid-CG beyond. Single-threaded: 0.29 vs 0.51 ms at
@@ -26,6 +27,31 @@ from scipy.linalg import cho_solve_banded, cholesky_banded
 # sub-step count of some coupling steps and with it the first-order time error; with the
 # sub-step held fixed the two solves agree to 0.1 %. benchmarks/README.md has the figures.)
 BANDED_MAX = 64
+
+
+# Relative residual multigrid-CG is iterated to inside a tank sub-step: the projected velocity's
+# leftover divergence is then removed exactly by close_divergence, so the volume does not need
+# the solve's round-off floor (1e-14: 12.0 iterations a solve at 100 x 70; 1e-9: 7.9).
+TANK_TOL = 1e-9
+
+
+@njit(cache=True)
+def close_divergence(u, v, dx, dy):
+    """Remove the discrete divergence a pressure solve leaves in the MAC velocity (u (n0+1, n1),
+    v (n0, n1+1), wall faces zero), exactly: each column's v faces carry their cells' residuals
+    upwards, the top row's u faces carry the columns' sums to the right, and the last cell keeps
+    their total, which the walls make zero to round-off. The change is of the order of the
+    solve's residual (1e-9 relative), and it lets the VOF split conserve volume to round-off
+    without iterating the solve to its round-off floor."""
+    n0, n1 = v.shape[0], u.shape[1]
+    for i in range(n0):
+        for j in range(n1 - 1):
+            d = (u[i + 1, j] - u[i, j]) / dx + (v[i, j + 1] - v[i, j]) / dy
+            v[i, j + 1] -= d * dy
+    j = n1 - 1
+    for i in range(n0 - 1):
+        d = (u[i + 1, j] - u[i, j]) / dx + (v[i, j + 1] - v[i, j]) / dy
+        u[i + 1, j] -= d * dx
 
 
 def apply(p, bu, bv):
@@ -75,7 +101,7 @@ class PressureSolver:
     """solve(bu, bv, rhs, k, guess=None) -> p with A p = rhs, p_k = 0 (rhs_k is ignored; the
     iterative solve starts from guess, e.g. the last sub-step's pressure)."""
 
-    def __init__(self, n0, n1, method="auto"):
+    def __init__(self, n0, n1, method="auto", tol=1e-14):
         if method == "auto":
             method = "banded" if min(n0, n1) <= BANDED_MAX else "multigrid"
         if method not in ("banded", "lu", "multigrid"):
@@ -84,7 +110,7 @@ class PressureSolver:
         self.transpose = n1 > n0           # number along the shorter side
         if method == "multigrid":
             from .multigrid import AggregationMultigrid
-            self._mg = AggregationMultigrid(n0, n1)
+            self._mg = AggregationMultigrid(n0, n1, tol=tol)
 
     def solve(self, bu, bv, rhs, k, guess=None):
         if self.method == "multigrid":

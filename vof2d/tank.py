@@ -5,10 +5,12 @@ One sub-step:
   2. momentum transported by the mass fluxes made of them (vof2d.momentum);
   3. viscous stresses, the rotational body forces (vof2d.frame) and the uniform one as a
      well-balanced interface force (vof2d.gravity), explicit;
-  4. projection with the variable-density operator div((1/rho) grad p), solved to round-off
-     (vof2d.poisson: banded Cholesky on the coupled runs' grids, multigrid-preconditioned CG
-     beyond, sparse LU on request): the new velocity is divergence-free to round-off, so step 1
-     conserves volume exactly.
+  4. projection with the variable-density operator div((1/rho) grad p) (vof2d.poisson: banded
+     Cholesky on the coupled runs' grids, multigrid-preconditioned CG to a relative residual of
+     1e-9 beyond, sparse LU on request), the leftover divergence then closed exactly
+     (poisson.close_divergence): the new velocity is divergence-free to round-off, so step 1
+     conserves volume exactly. The face-by-face arithmetic between the stages is in
+     vof2d.faces (numba, no temporaries).
      (Dodd & Ferrante's constant-coefficient split with an exact DCT solve was tried first:
      at 1000:1 its error is (rho_l/rho_g)(h w)^2, 55 % on the first sloshing frequency at 50
      cells, blow-up at 100.)
@@ -22,11 +24,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from .advection import VolumeFraction
+from .faces import correct, explicit_update, max_abs, pressure_system, rotation_force
 from .frame import TankMotion
 from .gravity import interface_force, mean_interface_potential
 from .loads import Loads, _extrapolate, momenta, substep_loads
 from .plic import reconstruct
-from .poisson import PressureSolver
+from .poisson import TANK_TOL, PressureSolver, close_divergence
 from .momentum import transport_momentum, viscous_forces
 
 
@@ -105,7 +108,7 @@ class Tank:
         self.t = 0.0
         self.steps = 0
         self.volume0 = self.vof.volume()
-        self._poisson = PressureSolver(n0, n1, poisson)
+        self._poisson = PressureSolver(n0, n1, poisson, tol=TANK_TOL)
         # work arrays
         self._us = np.zeros_like(self.u)
         self._vs = np.zeros_like(self.v)
@@ -115,6 +118,11 @@ class Tank:
         self._iv = np.zeros_like(self.v)
         self._ru = np.zeros_like(self.u)
         self._rv = np.zeros_like(self.v)
+        self._bu = np.zeros_like(self.u)
+        self._bv = np.zeros_like(self.v)
+        self._cu = np.zeros((n0 - 1, n1))
+        self._cv = np.zeros((n0, n1 - 1))
+        self._rhs = np.zeros((n0, n1))
 
     # ------------------------------------------------------------ set-up
     def _initial_fraction(self, surface, sub=256):
@@ -156,18 +164,13 @@ class Tank:
     # ------------------------------------------------------------ stepping
     def _rotation_force(self, motion):
         """Per-unit-mass Euler, centrifugal and Coriolis forces at the x- and y-faces (tank axes)."""
+        fu, fv = self._bu, self._bv
         w, wd = motion.phi_dot, motion.phi_ddot
-        fu = np.zeros((self.n0 + 1, self.n1))
-        fv = np.zeros((self.n0, self.n1 + 1))
         if w != 0.0 or wd != 0.0:
-            xu, yu = self.x_f[:, None], self.y_c[None, :]
-            xv, yv = self.x_c[:, None], self.y_f[None, :]
-            v_at_u = np.zeros_like(self.u)
-            v_at_u[1:-1] = 0.25 * (self.v[1:, 1:] + self.v[1:, :-1] + self.v[:-1, 1:] + self.v[:-1, :-1])
-            u_at_v = np.zeros_like(self.v)
-            u_at_v[:, 1:-1] = 0.25 * (self.u[1:, 1:] + self.u[1:, :-1] + self.u[:-1, 1:] + self.u[:-1, :-1])
-            fu = fu + wd * yu + w * w * xu + 2.0 * w * v_at_u
-            fv = fv - wd * xv + w * w * yv - 2.0 * w * u_at_v
+            rotation_force(self.u, self.v, self.x_f, self.y_c, self.x_c, self.y_f, w, wd, fu, fv)
+        else:
+            fu[...] = 0.0
+            fv[...] = 0.0
         return fu, fv
 
     def _interface_force(self, motion, c):
@@ -179,7 +182,7 @@ class Tank:
         return self._iu, self._iv
 
     def stable_substep(self, motion):
-        umax = max(np.max(np.abs(self.u)), np.max(np.abs(self.v)), 1e-12)
+        umax = max(max_abs(self.u, self.v), 1e-12)
         h = self.cfl * min(self.dx, self.dy) / umax
         nu = max(self.liquid.viscosity, self.gas.viscosity)
         h = min(h, 0.2 * min(self.dx, self.dy) ** 2 / nu)
@@ -206,38 +209,26 @@ class Tank:
         viscous_forces(u, v, self._viscosity(c_old), dx, dy, self._fu, self._fv, self.walls == "slip")
         bu, bv = self._rotation_force(motion)
         iu, iv = self._interface_force(motion, self.vof.c)
-        us = self._us + h * ((self._fu + iu) / ru + bu)
-        vs = self._vs + h * ((self._fv + iv) / rv + bv)
-        us[0], us[-1] = 0.0, 0.0
-        vs[:, 0], vs[:, -1] = 0.0, 0.0
+        us, vs = self._us, self._vs
+        explicit_update(us, vs, self._fu, self._fv, iu, iv, ru, rv, bu, bv, h)
         self._project(us, vs, ru, rv, h)
 
     def _project(self, us, vs, ru, rv, h):
-        """div((1/rho) grad p) = div(u*)/h with the variable-coefficient operator, solved directly
-        (vof2d.poisson), so the corrected velocity is divergence-free to round-off (what the VOF
-        advection needs to conserve volume exactly)."""
+        """div((1/rho) grad p) = div(u*)/h with the variable-coefficient operator (vof2d.poisson:
+        direct, or multigrid-CG to a relative residual of 1e-9), then the leftover divergence
+        closed exactly (poisson.close_divergence), so the corrected velocity is divergence-free
+        to round-off (what the VOF advection needs to conserve volume exactly)."""
         # pin the constant mode in the emptiest cell k: k then takes the round-off of the whole
         # system in its divergence, and its indicator c_c is 0 in the VOF split, so that
         # round-off moves no liquid
         k = int(np.argmin(self.vof.c))
-        bu = 1.0 / ru[1:-1] / self.dx**2
-        bv = 1.0 / rv[:, 1:-1] / self.dy**2
-        p = self._poisson.solve(bu, bv, self._div(us, vs) / h, k, self.p)
+        bu, bv, rhs = self._cu, self._cv, self._rhs
+        pressure_system(us, vs, ru, rv, h, self.dx, self.dy, bu, bv, rhs)
+        p = self._poisson.solve(bu, bv, rhs, k, self.p)
         p -= p.mean()
-        gxp, gyp = self._grad(p)
-        self.u = us - h * gxp / ru
-        self.v = vs - h * gyp / rv
+        correct(us, vs, p, ru, rv, h, self.dx, self.dy, self.u, self.v)
+        close_divergence(self.u, self.v, self.dx, self.dy)
         self.p = p
-
-    def _grad(self, p):
-        gx = np.zeros((self.n0 + 1, self.n1))
-        gx[1:-1] = (p[1:] - p[:-1]) / self.dx
-        gy = np.zeros((self.n0, self.n1 + 1))
-        gy[:, 1:-1] = (p[:, 1:] - p[:, :-1]) / self.dy
-        return gx, gy
-
-    def _div(self, u, v):
-        return (u[1:] - u[:-1]) / self.dx + (v[:, 1:] - v[:, :-1]) / self.dy
 
     def advance(self, dt, motion: TankMotion, motion_end: TankMotion | None = None) -> Loads:
         """Advance by dt (s) under the tank's motion (held, or blended linearly to motion_end)."""

@@ -1,0 +1,95 @@
+"""The sub-step's face-by-face arithmetic in numba, so that no array temporaries are made
+between the transport, body-force and projection stages (as numpy expressions they cost
+about 1 ms of a 4.5 ms sub-step at 100 x 70: small arrays, a dozen passes each).
+
+Arrays: u (n0 + 1, n1) at the x-faces, v (n0, n1 + 1) at the y-faces, cells (n0, n1); the
+wall faces' velocities are zero.
+"""
+from __future__ import annotations
+
+from numba import njit
+
+
+@njit(cache=True)
+def max_abs(u, v):
+    """The largest |u| or |v| (m/s)."""
+    m = 0.0
+    for a in (u, v):
+        for i in range(a.shape[0]):
+            for j in range(a.shape[1]):
+                x = abs(a[i, j])
+                if x > m:
+                    m = x
+    return m
+
+
+@njit(cache=True)
+def rotation_force(u, v, x_f, y_c, x_c, y_f, w, wd, fu, fv):
+    """Per-unit-mass Euler, centrifugal and Coriolis forces at the faces (tank axes), for the
+    rotation rate w and its derivative wd (rad/s, rad/s^2); the Coriolis term takes the other
+    component averaged from the four nearest faces (zero on the walls)."""
+    n0, n1 = v.shape[0], u.shape[1]
+    for f in range(n0 + 1):
+        for j in range(n1):
+            vu = 0.0
+            if 0 < f < n0:
+                vu = 0.25 * (v[f, j + 1] + v[f, j] + v[f - 1, j + 1] + v[f - 1, j])
+            fu[f, j] = wd * y_c[j] + w * w * x_f[f] + 2.0 * w * vu
+    for i in range(n0):
+        for g in range(n1 + 1):
+            uv = 0.0
+            if 0 < g < n1:
+                uv = 0.25 * (u[i + 1, g] + u[i + 1, g - 1] + u[i, g] + u[i, g - 1])
+            fv[i, g] = -wd * x_c[i] + w * w * y_f[g] - 2.0 * w * uv
+
+
+@njit(cache=True)
+def explicit_update(us, vs, fu, fv, iu, iv, ru, rv, bu, bv, h):
+    """u* += h ((viscous + interface force) / rho + rotational force), walls kept at zero."""
+    n0, n1 = vs.shape[0], us.shape[1]
+    for f in range(1, n0):
+        for j in range(n1):
+            us[f, j] += h * ((fu[f, j] + iu[f, j]) / ru[f, j] + bu[f, j])
+    for i in range(n0):
+        for g in range(1, n1):
+            vs[i, g] += h * ((fv[i, g] + iv[i, g]) / rv[i, g] + bv[i, g])
+    for j in range(n1):
+        us[0, j] = 0.0
+        us[n0, j] = 0.0
+    for i in range(n0):
+        vs[i, 0] = 0.0
+        vs[i, n1] = 0.0
+
+
+@njit(cache=True)
+def pressure_system(us, vs, ru, rv, h, dx, dy, bu, bv, rhs):
+    """The projection's interior face coefficients 1 / (rho h^2) and right-hand side div(u*) / h."""
+    n0, n1 = rhs.shape
+    for f in range(1, n0):
+        for j in range(n1):
+            bu[f - 1, j] = 1.0 / (ru[f, j] * dx * dx)
+    for i in range(n0):
+        for g in range(1, n1):
+            bv[i, g - 1] = 1.0 / (rv[i, g] * dy * dy)
+    for i in range(n0):
+        for j in range(n1):
+            rhs[i, j] = ((us[i + 1, j] - us[i, j]) / dx + (vs[i, j + 1] - vs[i, j]) / dy) / h
+
+
+@njit(cache=True)
+def correct(us, vs, p, ru, rv, h, dx, dy, u, v):
+    """u = u* - h grad(p) / rho at the interior faces; the walls stay impermeable."""
+    n0, n1 = p.shape
+    for f in range(1, n0):
+        for j in range(n1):
+            u[f, j] = us[f, j] - h * (p[f, j] - p[f - 1, j]) / (dx * ru[f, j])
+    for i in range(n0):
+        for g in range(1, n1):
+            v[i, g] = vs[i, g] - h * (p[i, g] - p[i, g - 1]) / (dy * rv[i, g])
+    for j in range(n1):
+        u[0, j] = 0.0
+        u[n0, j] = 0.0
+    for i in range(n0):
+        v[i, 0] = 0.0
+        v[i, n1] = 0.0
+
