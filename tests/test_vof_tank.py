@@ -72,8 +72,9 @@ def test_settles_from_a_level_start_under_a_ramped_acceleration():
 
 @pytest.mark.parametrize("poisson", ["banded", "multigrid"])
 def test_volume_exact_and_fraction_bounded_in_violent_sloshing(poisson):
-    """Large resonant sway and roll: the liquid volume to round-off, 0 <= c <= 1, with the direct
-    pressure solve and with multigrid-CG (iterated to its round-off floor, 1e-13 of the residual)."""
+    """Large resonant sway and roll for 10,000 sub-steps (about 40 s: run-up to the roof and
+    breaking): the liquid volume to 1e-10, 0 <= c <= 1 to 1e-12, with the direct pressure solve
+    and with multigrid-CG (stopped at 1e-9, its leftover divergence closed exactly)."""
     b, h = 1.0, 0.3
     k = np.pi / b
     w1 = np.sqrt(9.81 * k * np.tanh(k * h))
@@ -81,8 +82,10 @@ def test_volume_exact_and_fraction_bounded_in_violent_sloshing(poisson):
     v0 = t.liquid_volume()
     dt = 0.01
     lo, hi = 0.0, 1.0
-    for n in range(600):
+    n = 0
+    while t.steps < 10_000:
         tt = n * dt
+        n += 1
         amp_x, amp_phi = 0.03, 0.08
         m = TankMotion(a_origin=(-amp_x * w1**2 * np.sin(w1 * tt), 0.0), phi=amp_phi * np.sin(w1 * tt),
                        phi_dot=amp_phi * w1 * np.cos(w1 * tt), phi_ddot=-amp_phi * w1**2 * np.sin(w1 * tt))
@@ -230,14 +233,16 @@ def test_forced_roll_against_linear_theory(n, ratio):
     and the moment about the roll centre against the linear modal solution with the
     Stokes-Joukowski potential (vof2d.linear; its static limit holds rho g (L^3/12) phi)."""
     yc, amp = 0.2, 0.004
+    # the sub-step held at T/200 or less: with the tank's own limits the count per coupling step
+    # flips with the gas's largest speed and the first-order time error with it (the wall
+    # elevation at 1.5 w1 then moves by +-1 % and +-1 deg with round-off)
     eta, moment, w = forced_response(n, ratio, lambda p, pd, pdd: TankMotion.about_centre((0.0, 0.0), (0.0, yc), p, pd, pdd),
-                             amp, moment_centre=(0.0, yc), signal="moment")
+                                     amp, moment_centre=(0.0, yc), signal="moment", substeps=200)
     lin_eta = roll_response(1.0, 0.35, amp, w, yc)["eta_left"]
     lin_m = roll_moment(1.0, 0.35, 0.7, amp, w, yc)["moment"]
     # the wall elevation at 1.5 w1 is 0.6 mm, 6 % of a cell at 100 cells: it converges from
-    # -8.0 % (50 cells) to -3.1 % (100) and -1.1 % (150), with +-0.3 % of interface noise at 100
-    # (the pressure solve's tolerance or the amplitude moves it by that much), hence 4 % there;
-    # the moment (+4.5 / +2.5 / +1.8 %) is held to 3 %
+    # -7.7 % (50 cells) to -3.1 % (100) and -1.0 % (150), hence 4 % there; the moment
+    # (+4.9 / +2.5 / +1.8 %) is held to 3 %
     for z, ref, rel in ((eta, lin_eta, 0.03 if ratio < 1 else 0.04), (moment, lin_m, 0.03)):
         assert abs(z) == pytest.approx(abs(ref), rel=rel)
         assert abs(np.degrees(np.angle(z / ref))) < 3.0

@@ -18,9 +18,10 @@ def ramped_harmonic(amp, w, ramp):
 
 
 def forced_response(n, ratio, motion_of, amp, b=1.0, h=0.35, height=0.7, periods=10, moment_centre=(0.0, 0.0),
-            signal="force_x"):
+            signal="force_x", substeps=None):
     """Run a tank under motion_of(x, x', x'') (x the ramped harmonic), return least-squares phasors
-    (exp(+i w t)) of the left-wall elevation and the force, the free modes 1 and 3 fitted away."""
+    (exp(+i w t)) of the left-wall elevation and the force, the free modes 1 and 3 fitted away.
+    substeps: at least this many tank sub-steps per period (default: the tank's own limits)."""
     k = np.pi / b
     w1 = np.sqrt(9.81 * k * np.tanh(k * h))
     w3 = np.sqrt(9.81 * 3 * k * np.tanh(3 * k * h))
@@ -28,7 +29,8 @@ def forced_response(n, ratio, motion_of, amp, b=1.0, h=0.35, height=0.7, periods
     period = 2 * np.pi / w
     ramp = 2 * period
     x = ramped_harmonic(amp, w, ramp)
-    t = Tank(b, height, h, cells=(n, int(round(n * height / b))), moment_centre=moment_centre)
+    t = Tank(b, height, h, cells=(n, int(round(n * height / b))), moment_centre=moment_centre,
+             max_substep=None if substeps is None else period / substeps)
     dt = period / 40
     ts, eta, fx = [], [], []
     for _ in range(periods * 40):

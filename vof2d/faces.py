@@ -44,6 +44,18 @@ def rotation_force(u, v, x_f, y_c, x_c, y_f, w, wd, fu, fv):
 
 
 @njit(cache=True)
+def _impermeable(u, v):
+    """Zero normal velocity on the four walls."""
+    n0, n1 = v.shape[0], u.shape[1]
+    for j in range(n1):
+        u[0, j] = 0.0
+        u[n0, j] = 0.0
+    for i in range(n0):
+        v[i, 0] = 0.0
+        v[i, n1] = 0.0
+
+
+@njit(cache=True)
 def explicit_update(us, vs, fu, fv, iu, iv, ru, rv, bu, bv, h):
     """u* += h ((viscous + interface force) / rho + rotational force), walls kept at zero."""
     n0, n1 = vs.shape[0], us.shape[1]
@@ -53,12 +65,7 @@ def explicit_update(us, vs, fu, fv, iu, iv, ru, rv, bu, bv, h):
     for i in range(n0):
         for g in range(1, n1):
             vs[i, g] += h * ((fv[i, g] + iv[i, g]) / rv[i, g] + bv[i, g])
-    for j in range(n1):
-        us[0, j] = 0.0
-        us[n0, j] = 0.0
-    for i in range(n0):
-        vs[i, 0] = 0.0
-        vs[i, n1] = 0.0
+    _impermeable(us, vs)
 
 
 @njit(cache=True)
@@ -86,10 +93,5 @@ def correct(us, vs, p, ru, rv, h, dx, dy, u, v):
     for i in range(n0):
         for g in range(1, n1):
             v[i, g] = vs[i, g] - h * (p[i, g] - p[i, g - 1]) / (dy * rv[i, g])
-    for j in range(n1):
-        u[0, j] = 0.0
-        u[n0, j] = 0.0
-    for i in range(n0):
-        v[i, 0] = 0.0
-        v[i, n1] = 0.0
+    _impermeable(u, v)
 

@@ -102,21 +102,24 @@ def _coarse_inverse(bx, by):
 
 
 @njit(cache=True)
-def _vcycle(bxs, bys, idgs, es, fs, rs, cinv, sweeps, over):
+def _vcycle(bxs, bys, idgs, es, fs, cinv, sweeps, over):
+    """es[0] = the V-cycle applied to fs[0] (which it leaves as it is)."""
     L = len(es) - 1
     for lv in range(L):
-        bx, by, idg, e, f, r = bxs[lv], bys[lv], idgs[lv], es[lv], fs[lv], rs[lv]
+        bx, by, idg, e, f = bxs[lv], bys[lv], idgs[lv], es[lv], fs[lv]
         e[:] = 0.0
         for _ in range(sweeps):
             _gs(bx, by, idg, e, f, 0)
             _gs(bx, by, idg, e, f, 1)
-        _apply(bx, by, idg, e, r)
         fc = fs[lv + 1]
         fc[:] = 0.0
         n0, n1 = idg.shape
-        for i in range(n0):
+        for i in range(n0):                    # the residual, restricted as it is formed
             for j in range(n1):
-                fc[i // 2 + 1, j // 2 + 1] += f[i + 1, j + 1] - r[i + 1, j + 1]
+                c = e[i + 1, j + 1]
+                ae = (bx[i, j] * (c - e[i, j + 1]) + bx[i + 1, j] * (c - e[i + 2, j + 1])
+                      + by[i, j] * (c - e[i + 1, j]) + by[i, j + 1] * (c - e[i + 1, j + 2]))
+                fc[i // 2 + 1, j // 2 + 1] += f[i + 1, j + 1] - ae
     fc, ec = fs[L], es[L]
     m1 = idgs[L].shape[1]
     for m in range(cinv.shape[0]):
@@ -155,9 +158,43 @@ def _dot(a, b):
 
 
 @njit(cache=True)
-def _pcg(bxs, bys, idgs, es, fs, rs, cinv, b, x0, tol, max_iter, sweeps, over, accept):
+def _step(p, r, d, q, alpha):
+    """p += alpha d, r -= alpha q; returns r.r (one pass)."""
+    s = 0.0
+    for i in range(p.shape[0]):
+        for j in range(p.shape[1]):
+            p[i, j] += alpha * d[i, j]
+            x = r[i, j] - alpha * q[i, j]
+            r[i, j] = x
+            s += x * x
+    return s
+
+
+@njit(cache=True)
+def _direction(z, r, d, rz_old, first):
+    """z -> z - mean(z) (the preconditioned residual kept at zero mean), then d = z + beta d with
+    beta = r.z / rz_old (d = z on the first pass); returns r.z. The halo stays zero."""
+    n0, n1 = z.shape[0] - 2, z.shape[1] - 2
+    sz = srz = sr = 0.0
+    for i in range(1, n0 + 1):
+        for j in range(1, n1 + 1):
+            sz += z[i, j]
+            srz += r[i, j] * z[i, j]
+            sr += r[i, j]
+    mean = sz / (n0 * n1)
+    rz = srz - mean * sr
+    beta = 0.0 if first else rz / rz_old
+    for i in range(1, n0 + 1):
+        for j in range(1, n1 + 1):
+            d[i, j] = (z[i, j] - mean) + beta * d[i, j]
+    return rz
+
+
+@njit(cache=True)
+def _pcg(bxs, bys, idgs, es, fs, cinv, b, x0, tol, max_iter, sweeps, over, accept):
     """(p haloed, iterations, relative residual); iterations = -1 if neither tol was reached nor
-    the residual stalled below accept (round-off: no halving in 5 iterations)."""
+    the residual stalled below accept (round-off: no halving in 5 iterations). The residual
+    lives in fs[0] and the preconditioned one in es[0], where the V-cycle takes and leaves them."""
     bx, by, idg = bxs[0], bys[0], idgs[0]
     n = idg.size
     bnorm = np.sqrt(_dot(b, b))
@@ -165,21 +202,17 @@ def _pcg(bxs, bys, idgs, es, fs, rs, cinv, b, x0, tol, max_iter, sweeps, over, a
     if bnorm == 0.0:
         return np.zeros_like(b), 0, 0.0
     q = np.zeros_like(b)
+    d = np.zeros_like(b)
+    r, z = fs[0], es[0]
     _apply(bx, by, idg, p, q)
-    r = b - q
-    fs[0][:] = r
-    _vcycle(bxs, bys, idgs, es, fs, rs, cinv, sweeps, over)
-    z = es[0].copy()
-    _zero_mean(z, n)
-    d = z.copy()
-    rz = _dot(r, z)
+    r[:] = b - q
+    _vcycle(bxs, bys, idgs, es, fs, cinv, sweeps, over)
+    rz = _direction(z, r, d, 1.0, True)
     mark, since = 1.0, 0
     for it in range(1, max_iter + 1):
         _apply(bx, by, idg, d, q)
         alpha = rz / _dot(d, q)
-        p += alpha * d
-        r -= alpha * q
-        res = np.sqrt(_dot(r, r)) / bnorm
+        res = np.sqrt(_step(p, r, d, q, alpha)) / bnorm
         if res < 0.5 * mark:
             mark, since = res, 0
         else:
@@ -187,15 +220,8 @@ def _pcg(bxs, bys, idgs, es, fs, rs, cinv, b, x0, tol, max_iter, sweeps, over, a
         if res <= tol or (since >= 5 and res <= accept):
             _zero_mean(p, n)
             return p, it, res
-        fs[0][:] = r
-        _vcycle(bxs, bys, idgs, es, fs, rs, cinv, sweeps, over)
-        z[:] = es[0]
-        _zero_mean(z, n)
-        rz_old = rz
-        rz = _dot(r, z)
-        beta = rz / rz_old
-        d *= beta
-        d += z
+        _vcycle(bxs, bys, idgs, es, fs, cinv, sweeps, over)
+        rz = _direction(z, r, d, rz, False)
     return p, -1, np.sqrt(_dot(r, r)) / bnorm
 
 
@@ -215,12 +241,12 @@ class AggregationMultigrid:
             a, b = shapes[-1]
             shapes.append(((a + 1) // 2, (b + 1) // 2))
         self.shapes = shapes
-        self.bx, self.by, self.idg, self.e, self.f, self.r = List(), List(), List(), List(), List(), List()
+        self.bx, self.by, self.idg, self.e, self.f = List(), List(), List(), List(), List()
         for a, b in shapes:
             self.bx.append(np.zeros((a + 1, b)))
             self.by.append(np.zeros((a, b + 1)))
             self.idg.append(np.zeros((a, b)))
-            for lst in (self.e, self.f, self.r):
+            for lst in (self.e, self.f):
                 lst.append(np.zeros((a + 2, b + 2)))
         # plain references to the arrays a solve fills (a typed list's item costs 4 us from Python)
         self._bx0, self._by0, self._bxc, self._byc = self.bx[0], self.by[0], self.bx[-1], self.by[-1]
@@ -239,7 +265,7 @@ class AggregationMultigrid:
         x0 = self._x0
         # the last sub-step's pressure is a good start (-A x = -rhs: x is the pressure itself)
         x0[1:-1, 1:-1] = 0.0 if guess is None else guess - guess.mean()
-        p, it, res = _pcg(self.bx, self.by, self.idg, self.e, self.f, self.r, cinv, b, x0, self.tol, self.max_iter,
+        p, it, res = _pcg(self.bx, self.by, self.idg, self.e, self.f, cinv, b, x0, self.tol, self.max_iter,
                           self.sweeps, self.over, self.accept)
         if it < 0:
             raise RuntimeError(f"pressure multigrid-CG did not reach {self.tol:g} in {self.max_iter} iterations "
