@@ -22,8 +22,9 @@ def _limited(um, u0, up):
     d2 = up - u0
     if d1 * d2 <= 0.0:
         return u0
-    r = d1 / d2
-    return u0 + 0.5 * (r + abs(r)) / (1.0 + abs(r)) * d2
+    # van Leer: u0 + phi(r) d2 / 2, phi = (r + |r|) / (1 + |r|), r = d1 / d2 > 0 here, which is
+    # the harmonic mean d1 d2 / (d1 + d2) (one division)
+    return u0 + d1 * d2 / (d1 + d2)
 
 
 @njit(cache=True)

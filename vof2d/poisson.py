@@ -1,19 +1,20 @@
 """The pressure Poisson equation div((1/rho) grad p) = s on the MAC grid, walls impermeable.
 
 -A (A the operator) is symmetric positive semi-definite, its null space the constants; the
-constant is fixed by p = 0 in one cell k (row and column k replaced by the identity, which
-keeps the matrix symmetric: with p_k = 0 the column's terms vanish anyway). Solved directly,
-to round-off after one step of iterative refinement, so that the corrected velocity is
-divergence-free to round-off, which the VOF advection needs to conserve volume exactly:
+constant is fixed by p = 0 in one cell k for the direct solves (row and column k replaced by
+the identity, which keeps the matrix symmetric: with p_k = 0 the column's terms vanish anyway)
+and by a zero mean for multigrid-CG. The corrected velocity must be divergence-free to
+round-off, which the VOF advection needs to conserve volume exactly: the direct solves give it
+after one step of iterative refinement, multigrid-CG after close_divergence.
 
+- conjugate gradients preconditioned by an aggregation multigrid V-cycle (vof2d.multigrid), the
+  default: in a tank sub-step iterated to a relative residual of 1e-9 from the last pressure
+  (8 iterations), then close_divergence. Whole tank runs, FPSO section: 0.68 against 1.07 us
+  per cell-step banded at 48 x 34, 1.46 against 1.56 at 24 x 17, 0.61 against 1.28 at 64 x 44;
+  from zero to 1e-14: 4.5 ms at 100 x 70 and 15.6 ms at 190 x 130 (13-14 iterations);
 - banded Cholesky (LAPACK pbtrf through scipy) with the cells numbered along the shorter side,
-  bandwidth b = min(n0, n1): N b^2 operations, no fill-in to find. Fastest for the tank grids
-  of a coupled run (24 x 17 to 48 x 34);
-- conjugate gradients preconditioned by an aggregation multigrid V-cycle (vof2d.multigrid),
-  iterated to its round-off floor (relative residual 1e-14 to 4e-13): for wide grids, where the
-  band is wasteful. 4.4 ms at 100 x 70 and 15.5 ms at 190 x 130 (13-14 iterations), against
-  10.3 / 66.8 ms banded and 17.4 / 80.5 ms sparse LU;
-- sparse LU (SuperLU, minimum degree on A + A^T), the direct solve for wide grids, on request.
+  bandwidth b = min(n0, n1): N b^2 operations (10.3 / 66.8 ms at 100 x 70 / 190 x 130);
+- sparse LU (SuperLU, minimum degree on A + A^T): 17.4 / 80.5 ms.
 """
 from __future__ import annotations
 
@@ -21,12 +22,6 @@ import numpy as np
 from numba import njit
 from scipy.linalg import cho_solve_banded, cholesky_banded
 
-# Largest shorter side solved banded; multigrid-CG beyond. Single-threaded: 0.29 vs 0.51 ms at
-# 24 x 17, 1.4 vs 1.2 ms at 48 x 34. (The forced-roll check at 100 x 70 and 1.5 w1 moved from
-# -2.8 % with the LU to +6.2 % with the band: round-off in the largest velocity changes the CFL
-# sub-step count of some coupling steps and with it the first-order time error; with the
-# sub-step held fixed the two solves agree to 0.1 %. benchmarks/README.md has the figures.)
-BANDED_MAX = 64
 
 
 # Relative residual multigrid-CG is iterated to inside a tank sub-step: the projected velocity's
@@ -103,7 +98,7 @@ class PressureSolver:
 
     def __init__(self, n0, n1, method="auto", tol=1e-14):
         if method == "auto":
-            method = "banded" if min(n0, n1) <= BANDED_MAX else "multigrid"
+            method = "multigrid"
         if method not in ("banded", "lu", "multigrid"):
             raise ValueError(f"method must be 'auto', 'banded', 'lu' or 'multigrid', got {method!r}")
         self.method, self.n0, self.n1 = method, n0, n1

@@ -5,9 +5,9 @@ One sub-step:
   2. momentum transported by the mass fluxes made of them (vof2d.momentum);
   3. viscous stresses, the rotational body forces (vof2d.frame) and the uniform one as a
      well-balanced interface force (vof2d.gravity), explicit;
-  4. projection with the variable-density operator div((1/rho) grad p) (vof2d.poisson: banded
-     Cholesky on the coupled runs' grids, multigrid-preconditioned CG to a relative residual of
-     1e-9 beyond, sparse LU on request), the leftover divergence then closed exactly
+  4. projection with the variable-density operator div((1/rho) grad p) (vof2d.poisson:
+     multigrid-preconditioned CG to a relative residual of 1e-9; banded Cholesky or sparse LU
+     on request), the leftover divergence then closed exactly
      (poisson.close_divergence): the new velocity is divergence-free to round-off, so step 1
      conserves volume exactly. The face-by-face arithmetic between the stages is in
      vof2d.faces (numba, no temporaries).
