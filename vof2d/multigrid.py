@@ -38,14 +38,6 @@ def _coarsen(bx, by, cx, cy):
 
 
 @njit(cache=True)
-def _inverse_diagonal(bx, by, d):
-    n0, n1 = d.shape
-    for i in range(n0):
-        for j in range(n1):
-            d[i, j] = 1.0 / (bx[i, j] + bx[i + 1, j] + by[i, j] + by[i, j + 1])
-
-
-@njit(cache=True)
 def _split(a, out):
     """Cell array a, haloed (n0 + 2, n1 + 2) -> out (2, n0 + 2, ceil(n1 / 2) + 2): cell (i, j) of
     colour (i + j) % 2 at [colour, i + 1, j // 2 + 1]. Halo and padding are left as they are (zero)."""
@@ -75,10 +67,10 @@ def _merge(sp, a):
 
 
 @njit(cache=True)
-def _split_coefficients(bx, by, idg, S):
+def _split_coefficients(bx, by, S):
     """S[0..4, colour] = each cell's left, right, lower and upper face coefficient and inverse
     diagonal in the colour-split storage (zero in the padding, so padded cells stay zero)."""
-    n0, n1 = idg.shape
+    n0, n1 = by.shape[0], bx.shape[1]
     for i in range(n0):
         for j in range(n1):
             c, k = (i + j) % 2, j // 2 + 1
@@ -86,17 +78,16 @@ def _split_coefficients(bx, by, idg, S):
             S[1, c, i + 1, k] = bx[i + 1, j]
             S[2, c, i + 1, k] = by[i, j]
             S[3, c, i + 1, k] = by[i, j + 1]
-            S[4, c, i + 1, k] = idg[i, j]
+            S[4, c, i + 1, k] = 1.0 / (bx[i, j] + bx[i + 1, j] + by[i, j] + by[i, j + 1])
 
 
 @njit(cache=True)
-def _setup(bxs, bys, idgs, Ss):
-    """The coarse levels' coefficients and every level's inverse diagonal, from the finest's."""
+def _setup(bxs, bys, Ss):
+    """The coarse levels' coefficients from the finest's, and every level's split storage."""
     for lv in range(1, len(bxs)):
         _coarsen(bxs[lv - 1], bys[lv - 1], bxs[lv], bys[lv])
     for lv in range(len(bxs)):
-        _inverse_diagonal(bxs[lv], bys[lv], idgs[lv])
-        _split_coefficients(bxs[lv], bys[lv], idgs[lv], Ss[lv])
+        _split_coefficients(bxs[lv], bys[lv], Ss[lv])
 
 
 @njit(cache=True)
@@ -332,12 +323,11 @@ class AggregationMultigrid:
             a, b = shapes[-1]
             shapes.append(((a + 1) // 2, (b + 1) // 2))
         self.shapes = shapes
-        self.bx, self.by, self.idg = List(), List(), List()
+        self.bx, self.by = List(), List()
         self.S, self.F2, self.E2 = List(), List(), List()      # the V-cycle's colour-split storage
         for a, b in shapes:
             self.bx.append(np.zeros((a + 1, b)))
             self.by.append(np.zeros((a, b + 1)))
-            self.idg.append(np.zeros((a, b)))
             m = (b + 1) // 2
             self.S.append(np.zeros((5, 2, a + 2, m + 2)))
             self.F2.append(np.zeros((2, a + 2, m + 2)))
@@ -354,7 +344,7 @@ class AggregationMultigrid:
     def solve(self, bu, bv, rhs, guess=None):
         self._bx0[1:-1] = bu
         self._by0[:, 1:-1] = bv
-        _setup(self.bx, self.by, self.idg, self.S)
+        _setup(self.bx, self.by, self.S)
         cinv = _coarse_inverse(self._bxc, self._byc)
         b = self._b
         b[1:-1, 1:-1] = rhs.mean() - rhs            # the positive operator's right-hand side, consistent

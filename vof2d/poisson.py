@@ -22,8 +22,6 @@ import numpy as np
 from numba import njit
 from scipy.linalg import cho_solve_banded, cholesky_banded
 
-
-
 # Relative residual multigrid-CG is iterated to inside a tank sub-step: the projected velocity's
 # leftover divergence is then removed exactly by close_divergence, so the volume does not need
 # the solve's round-off floor (1e-14: 12.0 iterations a solve at 100 x 70; 1e-9: 7.9).

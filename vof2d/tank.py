@@ -163,7 +163,8 @@ class Tank:
 
     # ------------------------------------------------------------ stepping
     def _rotation_force(self, motion):
-        """Per-unit-mass Euler, centrifugal and Coriolis forces at the x- and y-faces (tank axes)."""
+        """Per-unit-mass Euler, centrifugal and Coriolis forces at the x- and y-faces (tank axes), in
+        work arrays that the next call overwrites."""
         fu, fv = self._bu, self._bv
         w, wd = motion.phi_dot, motion.phi_ddot
         if w != 0.0 or wd != 0.0:
