@@ -103,6 +103,13 @@ def _apply(bx, by, p, out):
 
 
 @njit(cache=True)
+def _k_lower(i, colour):
+    """Offset of the other colour's lower neighbour in the split storage's row i (1-based): -1
+    where this colour's cells are the even j, 0 where they are the odd."""
+    return -1 if (i - 1 + colour) % 2 == 0 else 0
+
+
+@njit(cache=True)
 def _gs_colour(L, R, D, U, I, F, E, O, colour):
     """Gauss-Seidel on one colour's cells E from the other colour's O, in the split storage: the
     inner loop has unit stride (8 instead of 18 us a half-sweep at 100 x 70 with the strided loop
@@ -110,7 +117,7 @@ def _gs_colour(L, R, D, U, I, F, E, O, colour):
     cell k are k - 1 and k where the colour's cells are the even j, k and k + 1 where they are odd."""
     n0, m = E.shape[0] - 2, E.shape[1] - 2
     for i in range(1, n0 + 1):
-        if (i - 1 + colour) % 2 == 0:         # the two loops differ by a constant offset only,
+        if _k_lower(i, colour) == -1:         # the two loops differ by a constant offset only,
             for k in range(1, m + 1):          # which lets them vectorise
                 E[i, k] = (F[i, k] + L[i, k] * O[i - 1, k] + R[i, k] * O[i + 1, k]
                            + D[i, k] * O[i, k - 1] + U[i, k] * O[i, k]) * I[i, k]
@@ -154,13 +161,6 @@ def _coarse_inverse(bx, by):
         inv[0, m] = 0.0
         inv[m, 0] = 0.0
     return inv
-
-
-@njit(cache=True)
-def _k_lower(i, colour):
-    """Offset of the other colour's lower neighbour in the split storage's row i (1-based): -1
-    where this colour's cells are the even j, 0 where they are the odd."""
-    return -1 if (i - 1 + colour) % 2 == 0 else 0
 
 
 @njit(cache=True)
