@@ -42,32 +42,51 @@ def test_steady_acceleration_dalembert(ax):
     assert fitted == pytest.approx(slope, rel=0.01, abs=1e-4)
 
 
-def test_settles_from_a_level_start_under_a_ramped_acceleration():
-    """From a level surface, the acceleration ramped smoothly to 0.6 m/s^2 over 15 natural periods
-    and held: the surface settles at the slope -a/g within 1 %, the wall force is m(g - a) within
-    0.5 % and the liquid's currents stay under 1e-3 sqrt(g h). (Not yet met: at the interface
-    faces 3e-3 m/s remain, 1.7x that limit; they do not decay while the acceleration is held.)"""
-    g, h, b, ax = 9.81, 0.3, 1.0, 0.6
+@pytest.mark.parametrize("kind", ["acceleration", "tilt"])
+def test_settles_from_a_level_start(kind):
+    """From a level surface, a horizontal acceleration of 0.6 m/s^2 (or a tilt of 0.0611 rad)
+    ramped smoothly in over 15 natural periods and held: two periods later the surface lies at
+    the slope of the equipotential within 1 %, the wall force is the D'Alembert m G within
+    0.5 %, and the currents, gas and interface faces included, stay under 1e-3 sqrt(g h).
+    (With the PLIC segment's midpoint as the surface's potential they stayed at 3e-3 m/s and
+    did not decay: the sliver cells where the surface crosses a row of cells pumped them.)"""
+    g, h, b = 9.81, 0.3, 1.0
     k = np.pi / b
     period = 2 * np.pi / np.sqrt(g * k * np.tanh(k * h))
     ramp = 15 * period
 
     def motion(tt):
         s = min(tt / ramp, 1.0)
-        return TankMotion(a_origin=(ax * s**3 * (10 - 15 * s + 6 * s * s), 0.0))
+        r = s**3 * (10 - 15 * s + 6 * s * s)
+        return TankMotion(a_origin=(0.6 * r, 0.0)) if kind == "acceleration" else TankMotion(phi=0.0611 * r)
     t = Tank(b, 0.6, h, cells=(40, 24))
     while t.t < ramp + 2 * period:
         loads = t.advance(0.01, motion(t.t), motion(t.t + 0.01))
+    gx, gy = motion(t.t).uniform_acceleration(g)
     x = t.x_c[5:-5]
-    assert np.polyfit(x, t.surface_elevation(x), 1)[0] == pytest.approx(-ax / g, rel=0.01)
+    assert np.polyfit(x, t.surface_elevation(x), 1)[0] == pytest.approx(-gx / gy, rel=0.01)
     mass = 1000.0 * h * b + 1.0 * (0.6 - h) * b
-    assert loads.force_x == pytest.approx(-mass * ax, rel=5e-3)
-    assert loads.force_y == pytest.approx(-mass * g, rel=5e-3)
-    c = t.vof.c
-    cu = 0.5 * (np.vstack([c[:1], c]) + np.vstack([c, c[-1:]]))
-    cv = 0.5 * (np.hstack([c[:, :1], c]) + np.hstack([c, c[:, -1:]]))
-    assert np.max(np.abs(t.u[cu > 0.99])) < 1e-3 * np.sqrt(g * h)
-    assert np.max(np.abs(t.v[cv > 0.99])) < 1e-3 * np.sqrt(g * h)
+    assert loads.force_x == pytest.approx(mass * gx, rel=5e-3)
+    assert loads.force_y == pytest.approx(mass * gy, rel=5e-3)
+    assert np.max(np.abs(t.u)) < 1e-3 * np.sqrt(g * h)
+    assert np.max(np.abs(t.v)) < 1e-3 * np.sqrt(g * h)
+
+
+def test_a_surface_on_a_cell_face_does_not_grow_grid_waves():
+    """A level surface exactly on a row of cell faces (sliver cells on both sides as it moves),
+    perturbed by a 30 um first mode, the sub-step at the viscous limit (8.4 ms): the wave keeps
+    its energy (it grew 30-fold in 40 s when the sliver's potential rose as sqrt(c))."""
+    b, h = 1.0, 0.3
+    k = np.pi / b
+    a = 30e-6
+    t = Tank(b, 0.6, h, cells=(40, 24), initial_surface=lambda x: a * np.cos(k * (x + b / 2)))
+    e0 = 0.25 * 1000.0 * 9.81 * a * a * b         # the mode's energy per metre
+    emax = 0.0
+    while t.t < 40.0:
+        t.advance(0.01, TankMotion())
+        if t.t > 30.0:
+            emax = max(emax, t.kinetic_energy())
+    assert 0.5 * e0 < emax < 1.1 * e0
 
 
 @pytest.mark.parametrize("poisson", ["banded", "multigrid"])

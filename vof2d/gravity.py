@@ -18,11 +18,67 @@ from numba import njit
 from .plic import segment_midpoint
 
 
+HALF = 3          # a height function sums 2 HALF + 1 cells (Basilisk's 7-cell columns)
+FULL = 1e-6      # how close to 0 or 1 the stencil's end cells must be
+
+
+@njit(cache=True)
+def _column_height(c, i, j, up):
+    """Height of the surface in column i from the cells j - HALF .. j + HALF (clipped at the
+    floor and roof): (y in cell units from the floor, True), or (0, False) if the column does
+    not run from liquid to gas across the stencil. up: the liquid is below the surface."""
+    n1 = c.shape[1]
+    lo, hi = max(j - HALF, 0), min(j + HALF, n1 - 1)
+    s = 0.0
+    for k in range(lo, hi + 1):
+        s += c[i, k]
+    if up:
+        # floor side full (the floor itself counts as full), roof side empty
+        if (lo > 0 and c[i, lo] < 1.0 - FULL) or c[i, hi] > FULL:
+            return 0.0, False
+        return lo + s, True
+    if (hi < n1 - 1 and c[i, hi] < 1.0 - FULL) or c[i, lo] > FULL:
+        return 0.0, False
+    return hi + 1 - s, True
+
+
+@njit(cache=True)
+def _row_height(c, i, j, right):
+    """The same along row j: x of the surface in cell units from the left wall; right: the
+    liquid is to the left of the surface."""
+    n0 = c.shape[0]
+    lo, hi = max(i - HALF, 0), min(i + HALF, n0 - 1)
+    s = 0.0
+    for k in range(lo, hi + 1):
+        s += c[k, j]
+    if right:
+        if (lo > 0 and c[lo, j] < 1.0 - FULL) or c[hi, j] > FULL:
+            return 0.0, False
+        return lo + s, True
+    if (hi < n0 - 1 and c[hi, j] < 1.0 - FULL) or c[lo, j] > FULL:
+        return 0.0, False
+    return hi + 1 - s, True
+
+
 @njit(cache=True)
 def _segment_potential(i, j, c, nx, ny, al, x0, y0, dx, dy, gx, gy):
-    """(G.x at the midpoint of cell (i, j)'s PLIC segment, True), or (0, False) without one."""
+    """(G.x at cell (i, j)'s piece of surface, True), or (0, False) if it holds none.
+
+    The point is where the height function puts the surface on the cell's centre line (as
+    Basilisk's reduced gravity does): the column's volume, linear in c, so the restoring force
+    has the stiffness of the discrete wave. The PLIC segment's midpoint, the fallback where no
+    height function is defined, rises as sqrt(c) in a sliver cell: an unbounded stiffness
+    that made any surface lying on a cell face grow grid-scale waves under the explicit step."""
     if not 0.0 < c[i, j] < 1.0:
         return 0.0, False
+    if abs(ny[i, j]) >= abs(nx[i, j]):
+        hgt, ok = _column_height(c, i, j, ny[i, j] > 0.0)
+        if ok:
+            return gx * (x0 + (i + 0.5) * dx) + gy * (y0 + hgt * dy), True
+    else:
+        hgt, ok = _row_height(c, i, j, nx[i, j] > 0.0)
+        if ok:
+            return gx * (x0 + hgt * dx) + gy * (y0 + (j + 0.5) * dy), True
     px, py, ok = segment_midpoint(nx[i, j], ny[i, j], al[i, j], dx, dy)
     if not ok:
         return 0.0, False
