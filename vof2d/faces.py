@@ -7,20 +7,23 @@ wall faces' velocities are zero.
 """
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
 
 @njit(cache=True)
 def max_abs(u, v):
-    """The largest |u| or |v| (m/s)."""
+    """The largest |u| or |v| (m/s); NaN if any is NaN (the blow-up check reads it)."""
     m = 0.0
+    nan = False
     for a in (u, v):
         for i in range(a.shape[0]):
             for j in range(a.shape[1]):
                 x = abs(a[i, j])
                 if x > m:
                     m = x
-    return m
+                nan |= x != x
+    return np.nan if nan else m
 
 
 @njit(cache=True)

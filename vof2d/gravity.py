@@ -13,6 +13,7 @@ circulations of order 1 m/s in the gas at a tilted surface).
 """
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
 from .plic import segment_midpoint
@@ -86,53 +87,61 @@ def _segment_potential(i, j, c, nx, ny, al, x0, y0, dx, dy, gx, gy):
 
 
 @njit(cache=True)
-def _phi_near(i0, j0, i1, j1, c, nx, ny, al, x0, y0, dx, dy, gx, gy, xf, yf):
-    """G.x at the interface between cells (i0, j0) and (i1, j1): mean of their PLIC segment
-    midpoints, or the face centre if neither cell holds a segment."""
-    s = 0.0
-    m = 0
-    for (i, j) in ((i0, j0), (i1, j1)):
-        phi, ok = _segment_potential(i, j, c, nx, ny, al, x0, y0, dx, dy, gx, gy)
-        if ok:
-            s += phi
-            m += 1
-    if m == 0:
-        return gx * xf + gy * yf
-    return s / m
+def _potentials(c, nx, ny, al, x0, y0, dx, dy, gx, gy, phi, has):
+    """phi[i, j] = G.x on the surface in each cell that holds a piece of it (has[i, j])."""
+    n0, n1 = c.shape
+    for i in range(n0):
+        for j in range(n1):
+            # the test here, not only in the callee: a call per cell costs more than the loop
+            if 0.0 < c[i, j] < 1.0:
+                phi[i, j], has[i, j] = _segment_potential(i, j, c, nx, ny, al, x0, y0, dx, dy, gx, gy)
+            else:
+                phi[i, j], has[i, j] = 0.0, False
+
+
+@njit(cache=True)
+def _phi_face(phi, has, i0, j0, i1, j1, fallback):
+    """G.x at the face between two cells: the mean over those that hold surface, else fallback
+    (the face centre's, where c jumps without an interface cell)."""
+    if has[i0, j0] and has[i1, j1]:
+        return 0.5 * (phi[i0, j0] + phi[i1, j1])
+    if has[i0, j0]:
+        return phi[i0, j0]
+    if has[i1, j1]:
+        return phi[i1, j1]
+    return fallback
 
 
 @njit(cache=True)
 def mean_interface_potential(c, nx, ny, al, x0, y0, dx, dy, gx, gy):
-    """Mean of G.x over all PLIC segments (0 if there are none): the level of a surface at rest."""
-    s = 0.0
-    m = 0
-    n0, n1 = c.shape
-    for i in range(n0):
-        for j in range(n1):
-            phi, ok = _segment_potential(i, j, c, nx, ny, al, x0, y0, dx, dy, gx, gy)
-            if ok:
-                s += phi
-                m += 1
-    return s / m if m else 0.0
+    """Mean of G.x over all cells holding surface (0 if none): the level of a surface at rest."""
+    phi = np.empty(c.shape)
+    has = np.empty(c.shape, dtype=np.bool_)
+    _potentials(c, nx, ny, al, x0, y0, dx, dy, gx, gy, phi, has)
+    m = has.sum()
+    return (phi * has).sum() / m if m else 0.0
 
 
 @njit(cache=True)
 def interface_force(c, nx, ny, al, x0, y0, dx, dy, gx, gy, drho, fu, fv):
     """fu (n0 + 1, n1), fv (n0, n1 + 1): force per volume (N/m^3) at the interior faces."""
     n0, n1 = c.shape
+    phi = np.empty(c.shape)
+    has = np.empty(c.shape, dtype=np.bool_)
+    _potentials(c, nx, ny, al, x0, y0, dx, dy, gx, gy, phi, has)
     for f in range(1, n0):
         for j in range(n1):
             dc = c[f, j] - c[f - 1, j]
             if dc == 0.0:
                 fu[f, j] = 0.0
-                continue
-            phi = _phi_near(f - 1, j, f, j, c, nx, ny, al, x0, y0, dx, dy, gx, gy, x0 + f * dx, y0 + (j + 0.5) * dy)
-            fu[f, j] = -phi * drho * dc / dx
+            else:
+                p = _phi_face(phi, has, f - 1, j, f, j, gx * (x0 + f * dx) + gy * (y0 + (j + 0.5) * dy))
+                fu[f, j] = -p * drho * dc / dx
     for i in range(n0):
         for g in range(1, n1):
             dc = c[i, g] - c[i, g - 1]
             if dc == 0.0:
                 fv[i, g] = 0.0
-                continue
-            phi = _phi_near(i, g - 1, i, g, c, nx, ny, al, x0, y0, dx, dy, gx, gy, x0 + (i + 0.5) * dx, y0 + g * dy)
-            fv[i, g] = -phi * drho * dc / dy
+            else:
+                p = _phi_face(phi, has, i, g - 1, i, g, gx * (x0 + (i + 0.5) * dx) + gy * (y0 + g * dy))
+                fv[i, g] = -p * drho * dc / dy

@@ -28,82 +28,78 @@ def _limited(um, u0, up):
 
 
 @njit(cache=True)
+def _upwind(m, um2, um1, up1, up2, has_m2, has_p2):
+    """Limited value carried by the mass flux m through a control-volume face between the
+    velocities um1 (behind, towards -) and up1 (ahead): upwind of the flux, van Leer-limited
+    with the next value further upwind (um2 or up2) where it exists."""
+    if m > 0.0:
+        return _limited(um2, um1, up1) if has_m2 else um1
+    return _limited(up2, up1, um1) if has_p2 else up1
+
+
+@njit(cache=True)
 def transport_momentum(u, v, rho_c, mx, my, dx, dy, rho_min, rho_max, u_out, v_out, ru_out, rv_out):
     """u_out, v_out: velocities after transport; ru_out, rv_out: the face control volumes' densities
     after transport (the same fluxes moved them). rho_c: cell densities at the start of the step;
-    mx (n0 + 1, n1), my (n0, n1 + 1): masses through the cell faces over the step."""
+    mx (n0 + 1, n1), my (n0, n1 + 1): masses through the cell faces over the step.
+    Each control-volume face's mass and momentum flux is formed once and shared by the two
+    control volumes it separates (it was formed for each: 1.7x the work)."""
     n0, n1 = rho_c.shape
-    vol = dx * dy
-    # ---------------- x momentum, control volume around x-face f
+    inv = 1.0 / (dx * dy)
+    # ---------------- x momentum, control volume around x-face f (1 .. n0 - 1)
+    # its x-boundaries at the cell centres i, its y-boundaries at the corners (f, g)
+    cm = np.empty(n0)
+    cp = np.empty(n0)
+    gm = np.zeros((n0 + 1, n1 + 1))
+    gp = np.zeros((n0 + 1, n1 + 1))
     for f in range(1, n0):
-        for j in range(n1):
+        for g in range(1, n1):
+            m = 0.5 * (my[f - 1, g] + my[f, g])
+            gm[f, g] = m
+            gp[f, g] = m * _upwind(m, u[f, g - 2] if g >= 2 else 0.0, u[f, g - 1], u[f, g],
+                                   u[f, g + 1] if g + 1 < n1 else 0.0, g >= 2, g + 1 < n1)
+    for j in range(n1):
+        for i in range(n0):
+            m = 0.5 * (mx[i, j] + mx[i + 1, j])
+            cm[i] = m
+            cp[i] = m * _upwind(m, u[i - 1, j] if i >= 1 else 0.0, u[i, j], u[i + 1, j],
+                                u[i + 2, j] if i + 2 <= n0 else 0.0, i >= 1, i + 2 <= n0)
+        for f in range(1, n0):
             rho0 = 0.5 * (rho_c[f - 1, j] + rho_c[f, j])
-            mom = rho0 * u[f, j]
-            mass = rho0
-            # x-direction boundaries at the centres of cells f - 1 (left) and f (right)
-            for side in range(2):
-                i = f - 1 + side
-                m = 0.5 * (mx[i, j] + mx[i + 1, j])
-                if m > 0.0:
-                    ub = _limited(u[i - 1, j], u[i, j], u[i + 1, j]) if i >= 1 else u[i, j]
-                else:
-                    ub = _limited(u[i + 2, j], u[i + 1, j], u[i, j]) if i + 2 <= n0 else u[i + 1, j]
-                sgn = 1.0 if side == 1 else -1.0       # out through the right, in through the left
-                mom -= sgn * m * ub / vol
-                mass -= sgn * m / vol
-            # y-direction boundaries at the corners below (j) and above (j + 1)
-            for side in range(2):
-                g = j + side
-                if g == 0 or g == n1:
-                    continue
-                m = 0.5 * (my[f - 1, g] + my[f, g])
-                if m > 0.0:
-                    ub = _limited(u[f, g - 2], u[f, g - 1], u[f, g]) if g >= 2 else u[f, g - 1]
-                else:
-                    ub = _limited(u[f, g + 1], u[f, g], u[f, g - 1]) if g + 1 < n1 else u[f, g]
-                sgn = 1.0 if side == 1 else -1.0
-                mom -= sgn * m * ub / vol
-                mass -= sgn * m / vol
+            mom = rho0 * u[f, j] + (cp[f - 1] - cp[f] + gp[f, j] - gp[f, j + 1]) * inv
+            mass = rho0 + (cm[f - 1] - cm[f] + gm[f, j] - gm[f, j + 1]) * inv
             mass = min(max(mass, rho_min), rho_max)
             u_out[f, j] = mom / mass
             ru_out[f, j] = mass
-    for j in range(n1):
         u_out[0, j] = 0.0
         u_out[n0, j] = 0.0
         ru_out[0, j] = rho_c[0, j]
         ru_out[n0, j] = rho_c[n0 - 1, j]
-    # ---------------- y momentum, control volume around y-face g
+    # ---------------- y momentum, control volume around y-face g (1 .. n1 - 1)
+    # its y-boundaries at the cell centres jc, its x-boundaries at the corners (fx, g)
+    cm = np.empty(n1)
+    cp = np.empty(n1)
+    gm[...] = 0.0
+    gp[...] = 0.0
+    for fx in range(1, n0):
+        for g in range(1, n1):
+            m = 0.5 * (mx[fx, g - 1] + mx[fx, g])
+            gm[fx, g] = m
+            gp[fx, g] = m * _upwind(m, v[fx - 2, g] if fx >= 2 else 0.0, v[fx - 1, g], v[fx, g],
+                                    v[fx + 1, g] if fx + 1 < n0 else 0.0, fx >= 2, fx + 1 < n0)
     for i in range(n0):
+        for jc in range(n1):
+            m = 0.5 * (my[i, jc] + my[i, jc + 1])
+            cm[jc] = m
+            cp[jc] = m * _upwind(m, v[i, jc - 1] if jc >= 1 else 0.0, v[i, jc], v[i, jc + 1],
+                                 v[i, jc + 2] if jc + 2 <= n1 else 0.0, jc >= 1, jc + 2 <= n1)
         for g in range(1, n1):
             rho0 = 0.5 * (rho_c[i, g - 1] + rho_c[i, g])
-            mom = rho0 * v[i, g]
-            mass = rho0
-            for side in range(2):
-                jc = g - 1 + side
-                m = 0.5 * (my[i, jc] + my[i, jc + 1])
-                if m > 0.0:
-                    vb = _limited(v[i, jc - 1], v[i, jc], v[i, jc + 1]) if jc >= 1 else v[i, jc]
-                else:
-                    vb = _limited(v[i, jc + 2], v[i, jc + 1], v[i, jc]) if jc + 2 <= n1 else v[i, jc + 1]
-                sgn = 1.0 if side == 1 else -1.0
-                mom -= sgn * m * vb / vol
-                mass -= sgn * m / vol
-            for side in range(2):
-                fx = i + side
-                if fx == 0 or fx == n0:
-                    continue
-                m = 0.5 * (mx[fx, g - 1] + mx[fx, g])
-                if m > 0.0:
-                    vb = _limited(v[fx - 2, g], v[fx - 1, g], v[fx, g]) if fx >= 2 else v[fx - 1, g]
-                else:
-                    vb = _limited(v[fx + 1, g], v[fx, g], v[fx - 1, g]) if fx + 1 < n0 else v[fx, g]
-                sgn = 1.0 if side == 1 else -1.0
-                mom -= sgn * m * vb / vol
-                mass -= sgn * m / vol
+            mom = rho0 * v[i, g] + (cp[g - 1] - cp[g] + gp[i, g] - gp[i + 1, g]) * inv
+            mass = rho0 + (cm[g - 1] - cm[g] + gm[i, g] - gm[i + 1, g]) * inv
             mass = min(max(mass, rho_min), rho_max)
             v_out[i, g] = mom / mass
             rv_out[i, g] = mass
-    for i in range(n0):
         v_out[i, 0] = 0.0
         v_out[i, n1] = 0.0
         rv_out[i, 0] = rho_c[i, 0]
@@ -132,7 +128,7 @@ def viscous_forces(u, v, mu_c, dx, dy, fu, fv, slip):
             fv[i, g] = (tyy_t - tyy_b) / dy + (txy[i + 1, g] - txy[i, g]) / dx
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")     # a call per corner with three arrays cost 2.6x the loop
 def _txy(u, v, mu_c, f, g, dx, dy, slip):
     """mu (du/dy + dv/dx) at the corner (f, g); no-slip walls by mirror ghosts, free-slip: 0."""
     n0, n1 = mu_c.shape

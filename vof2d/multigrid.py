@@ -14,7 +14,10 @@ as the preconditioner of CG on the consistent singular system; iterates are kept
 Arrays of cells carry a halo of zeros and the wall faces have zero coefficients, so the loops
 have no branches. The V-cycle works in a colour-split storage (each row's red and black cells
 in two arrays, _split), where a Gauss-Seidel half-sweep has unit stride: 130 us a cycle
-at 100 x 70, against 220 us on the natural storage with the stride-2 loop.
+at 100 x 70, against 220 us on the natural storage with the stride-2 loop. That storage is in
+single precision: the V-cycle is only CG's preconditioner (its vectors, residuals and the
+coarsest solve stay double), the iterations are the same (8.08 a solve at 100 x 70 in a sloshing
+run, to 1e-9) and twice as many values fit a vector register: multigrid-CG 12 % faster.
 """
 from __future__ import annotations
 
@@ -311,7 +314,7 @@ class AggregationMultigrid:
     """solve(bu, bv, rhs, guess=None) -> p with div((1/rho) grad p) = rhs, zero mean (bu, bv the
     interior face coefficients 1 / (rho h^2), as vof2d.poisson takes them); guess: a start."""
 
-    def __init__(self, n0, n1, *, tol=1e-14, max_iter=100, accept=1e-11, sweeps=2, coarsest=64, over=1.9):
+    def __init__(self, n0, n1, *, tol=1e-14, max_iter=100, accept=1e-11, sweeps=2, coarsest=16, over=1.9):
         from numba.typed import List
 
         # tol: the relative residual aimed at (the direct solves reach 1e-15 to 2e-14; the volume
@@ -329,9 +332,9 @@ class AggregationMultigrid:
             self.bx.append(np.zeros((a + 1, b)))
             self.by.append(np.zeros((a, b + 1)))
             m = (b + 1) // 2
-            self.S.append(np.zeros((5, 2, a + 2, m + 2)))
-            self.F2.append(np.zeros((2, a + 2, m + 2)))
-            self.E2.append(np.zeros((2, a + 2, m + 2)))
+            self.S.append(np.zeros((5, 2, a + 2, m + 2), dtype=np.float32))
+            self.F2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
+            self.E2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
         # plain references to the arrays a solve fills (a typed list's item costs 4 us from Python)
         self._bx0, self._by0, self._bxc, self._byc = self.bx[0], self.by[0], self.bx[-1], self.by[-1]
         self._b = np.zeros((n0 + 2, n1 + 2))

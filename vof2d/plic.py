@@ -106,6 +106,7 @@ def _extrapolated(c, i, j):
 def youngs_normals(c, dx, dy, nxo, nyo):
     """n = -grad c by Youngs' 3x3 stencil (walls mirrored), normalised; 0 where c is flat."""
     n0, n1 = c.shape
+    s = np.empty((3, 3))            # one scratch block for all cells
     for i in range(n0):
         for j in range(n1):
             ci = c[i, j]
@@ -115,7 +116,6 @@ def youngs_normals(c, dx, dy, nxo, nyo):
                 continue
             # 3x3 neighbourhood; beyond a wall, linear extrapolation (clamped to [0, 1]), so a
             # tilted surface meets the wall with its own slope rather than a forced right angle
-            s = np.zeros((3, 3))
             for a in range(3):
                 for b in range(3):
                     s[a, b] = _extrapolated(c, i + a - 1, j + b - 1)
@@ -156,33 +156,22 @@ def reconstruct(c, dx, dy, nxo, nyo, alpha):
 
 @njit(cache=True)
 def segment_midpoint(nx, ny, alpha, dx, dy):
-    """Midpoint of the PLIC segment nx x + ny y = alpha inside the cell [0, dx] x [0, dy]
-    (cell-local coordinates); returns (x, y, ok)."""
-    xs = np.zeros(4)
-    ys = np.zeros(4)
-    k = 0
-    # intersections with the four edges
-    if ny != 0.0:
-        for x in (0.0, dx):
-            y = (alpha - nx * x) / ny
-            if 0.0 <= y <= dy and k < 4:
-                xs[k] = x
-                ys[k] = y
-                k += 1
-    if nx != 0.0:
-        for y in (0.0, dy):
-            x = (alpha - ny * y) / nx
-            if 0.0 <= x <= dx and k < 4:
-                xs[k] = x
-                ys[k] = y
-                k += 1
-    if k < 2:
+    """Midpoint of the PLIC segment nx x + ny y = alpha (n a unit vector) inside the cell
+    [0, dx] x [0, dy] (cell-local coordinates); returns (x, y, ok). The line p0 + s t, p0 = alpha n,
+    t = (-ny, nx), clipped to the cell axis by axis."""
+    p0x, p0y = alpha * nx, alpha * ny
+    tx, ty = -ny, nx
+    s0, s1 = -np.inf, np.inf
+    for p, t, w in ((p0x, tx, dx), (p0y, ty, dy)):
+        if t == 0.0:
+            if p < 0.0 or p > w:
+                return 0.5 * dx, 0.5 * dy, False
+            continue
+        a, b = -p / t, (w - p) / t
+        if a > b:
+            a, b = b, a
+        s0, s1 = max(s0, a), min(s1, b)
+    if not s0 <= s1:
         return 0.5 * dx, 0.5 * dy, False
-    # the two points farthest apart (corners may be found twice)
-    best, a, b = -1.0, 0, 1
-    for i in range(k):
-        for j in range(i + 1, k):
-            d = (xs[i] - xs[j]) ** 2 + (ys[i] - ys[j]) ** 2
-            if d > best:
-                best, a, b = d, i, j
-    return 0.5 * (xs[a] + xs[b]), 0.5 * (ys[a] + ys[b]), True
+    sm = 0.5 * (s0 + s1)
+    return p0x + sm * tx, p0y + sm * ty, True

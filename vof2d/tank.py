@@ -182,8 +182,9 @@ class Tank:
                         self.liquid.density - self.gas.density, self._iu, self._iv)
         return self._iu, self._iv
 
-    def stable_substep(self, motion):
-        umax = max(max_abs(self.u, self.v), 1e-12)
+    def stable_substep(self, motion, umax=None):
+        """The largest stable sub-step (s) under the motion; umax: the largest speed, if known."""
+        umax = max(max_abs(self.u, self.v) if umax is None else umax, 1e-12)
         h = self.cfl * min(self.dx, self.dy) / umax
         nu = max(self.liquid.viscosity, self.gas.viscosity)
         h = min(h, 0.2 * min(self.dx, self.dy) ** 2 / nu)
@@ -246,10 +247,11 @@ class Tank:
                   self.vof.steps)
         start_t = self.t
         history = []                 # (time, loads) of the last two sub-steps
+        umax = None                  # the largest speed, from the blow-up check of the last sub-step
         while self.t < end - 1e-12 * dt:
             s = (self.t - start_t) / dt
             m = motion if motion_end is None else motion.mix(motion_end, s)
-            h = min(self.stable_substep(m), end - self.t)
+            h = min(self.stable_substep(m, umax), end - self.t)
             n_left = math.ceil((end - self.t) / h - 1e-9)
             h = (end - self.t) / n_left
             mid = motion if motion_end is None else motion.mix(motion_end, s + 0.5 * h / dt)
@@ -257,7 +259,8 @@ class Tank:
             self._substep(h, mid)
             self.t += h
             self.steps += 1
-            if not (np.isfinite(self.u).all() and np.isfinite(self.v).all()):
+            umax = max_abs(self.u, self.v)
+            if not math.isfinite(umax):
                 self._restore(backup)
                 raise TankError(f"NaN in the velocity at t = {self.t:.4g} s; state rolled back to "
                                 f"t = {start_t:.4g} s. Lower the coupling step or refine the grid")
