@@ -2,14 +2,16 @@
 production grid, 3 fillings x 30 frequencies, on --jobs processes, and where its time goes.
 
     python benchmarks/flagship_sweep.py [--jobs 2] [--cells 190 130] [--out results/flagship]
-                                        [--limit N] [--report]
+                                        [--limit N] [--part K/N] [--report]
 
 One result file per run under OUT/runs (hybrid.sweep): a rerun reads finished runs back, so the
 sweep can be stopped and resumed across sessions. The runs are ordered so that any first part of
 the sweep spans the frequency range of every filling. Prints, from the runs' own records, each
 run's simulated and wall time, then the totals: the wall time of the finished runs on --jobs
 processes (sum / jobs) and, while runs are left, the whole sweep's at the finished runs' mean.
---report: only the figures of the runs on disk, nothing run.
+--part K/N: only every N-th run from the K-th (0-based), so that N invocations (on one machine or
+on several sharing OUT) split the sweep between them. --report: only the figures of the runs on
+disk, nothing run.
 """
 from __future__ import annotations
 
@@ -71,14 +73,20 @@ def main():
     p.add_argument("--cells", type=int, nargs=2, default=(190, 130))
     p.add_argument("--out", default=str(ROOT / "results" / "flagship"))
     p.add_argument("--limit", type=int, default=None, help="run at most this many of the unfinished runs")
+    p.add_argument("--part", default="0/1", help="K/N: run only the runs K, K + N, K + 2N, ... (0-based)")
     p.add_argument("--report", action="store_true", help="only report the runs on disk")
     a = p.parse_args()
     if a.jobs < 1:
         raise SystemExit("--jobs must be at least 1")
+    try:
+        part, parts = (int(x) for x in a.part.split("/"))
+        assert 0 <= part < parts
+    except (ValueError, AssertionError):
+        raise SystemExit(f"--part must be K/N with 0 <= K < N (got {a.part!r})")
     specs = specs_in_order(a.cells)
     run_dir = Path(a.out) / "runs"
     if not a.report:
-        todo = [s for s in specs if done(run_dir, s) is None]
+        todo = [s for s in specs[part::parts] if done(run_dir, s) is None]
         if a.limit is not None:
             todo = todo[:a.limit]
         t0 = time.perf_counter()

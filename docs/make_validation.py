@@ -212,7 +212,7 @@ def main():
     text = text.replace("{{GRIDS}}", "production grids (--full)" if a.full else "the --quick grids")
     figs = "\n".join(f"![{Path(p).stem}](figures/{Path(p).name})" for p in pngs)
     text = text.replace("{{COMPARE_FIGURES}}", figs)
-    text = text.replace("{{WALL}}", f"{time.time() - t0:.0f}")
+    text = text.replace("{{WALL}}", f"{time.time() - t0:.0f}").replace("{{JOBS}}", str(a.jobs))
     (DOCS / "validation.md").write_text(text)
     print(DOCS / "validation.md")
 

@@ -75,7 +75,8 @@ def test_settles_from_a_level_start(kind):
 def test_a_surface_on_a_cell_face_does_not_grow_grid_waves():
     """A level surface exactly on a row of cell faces (sliver cells on both sides as it moves),
     perturbed by a 30 um first mode, the sub-step at the viscous limit (8.4 ms): the wave keeps
-    its energy (it grew 30-fold in 40 s when the sliver's potential rose as sqrt(c))."""
+    its energy (its kinetic energy grew to 70 times that energy in 40 s when the sliver's
+    potential rose as sqrt(c))."""
     b, h = 1.0, 0.3
     k = np.pi / b
     a = 30e-6
