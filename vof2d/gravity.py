@@ -5,11 +5,12 @@ p' = p - rho G.x, and what is left acts only where c changes,
 
     f = -phi (rho_l - rho_g) grad c,    phi = G.x  on the interface.
 
-phi is taken at the interface itself (the midpoint of the PLIC segment of the neighbouring
-interface cells), not at the face: a free surface at rest under a steady G is an equipotential,
-phi is then one number along it, f is an exact discrete gradient, and the pressure balances it
-to round-off whatever the tilt (a face-centred phi, like rho_f G, leaves staircase
-circulations of order 1 m/s in the gas at a tilted surface).
+phi is taken at the interface itself, not at the face: where the height function of each
+interface cell puts the surface (the PLIC segment's midpoint where no height function is
+defined). A free surface at rest under a steady G is an equipotential, phi is then one number
+along it, f is an exact discrete gradient, and the pressure balances it to round-off whatever
+the tilt (a face-centred phi, like rho_f G, leaves staircase circulations of order 1 m/s in the
+gas at a tilted surface).
 """
 from __future__ import annotations
 
@@ -24,39 +25,21 @@ FULL = 1e-6      # how close to 0 or 1 the stencil's end cells must be
 
 
 @njit(cache=True)
-def _column_height(c, i, j, up):
-    """Height of the surface in column i from the cells j - HALF .. j + HALF (clipped at the
-    floor and roof): (y in cell units from the floor, True), or (0, False) if the column does
-    not run from liquid to gas across the stencil. up: the liquid is below the surface."""
-    n1 = c.shape[1]
-    lo, hi = max(j - HALF, 0), min(j + HALF, n1 - 1)
+def _height(line, k, liquid_low):
+    """Where the surface crosses a line of cells (a column c[i] or a row c[:, j]), from the cells
+    k - HALF .. k + HALF (clipped at the walls), in cell units from the line's start: (h, True),
+    or (0, False) if the stencil does not run from liquid to gas. liquid_low: the liquid is on the
+    low-index side (below, or to the left); the wall at that end counts as full."""
+    n = line.shape[0]
+    lo, hi = max(k - HALF, 0), min(k + HALF, n - 1)
     s = 0.0
-    for k in range(lo, hi + 1):
-        s += c[i, k]
-    if up:
-        # floor side full (the floor itself counts as full), roof side empty
-        if (lo > 0 and c[i, lo] < 1.0 - FULL) or c[i, hi] > FULL:
+    for q in range(lo, hi + 1):
+        s += line[q]
+    if liquid_low:
+        if (lo > 0 and line[lo] < 1.0 - FULL) or line[hi] > FULL:
             return 0.0, False
         return lo + s, True
-    if (hi < n1 - 1 and c[i, hi] < 1.0 - FULL) or c[i, lo] > FULL:
-        return 0.0, False
-    return hi + 1 - s, True
-
-
-@njit(cache=True)
-def _row_height(c, i, j, right):
-    """The same along row j: x of the surface in cell units from the left wall; right: the
-    liquid is to the left of the surface."""
-    n0 = c.shape[0]
-    lo, hi = max(i - HALF, 0), min(i + HALF, n0 - 1)
-    s = 0.0
-    for k in range(lo, hi + 1):
-        s += c[k, j]
-    if right:
-        if (lo > 0 and c[lo, j] < 1.0 - FULL) or c[hi, j] > FULL:
-            return 0.0, False
-        return lo + s, True
-    if (hi < n0 - 1 and c[hi, j] < 1.0 - FULL) or c[lo, j] > FULL:
+    if (hi < n - 1 and line[hi] < 1.0 - FULL) or line[lo] > FULL:
         return 0.0, False
     return hi + 1 - s, True
 
@@ -73,11 +56,11 @@ def _segment_potential(i, j, c, nx, ny, al, x0, y0, dx, dy, gx, gy):
     if not 0.0 < c[i, j] < 1.0:
         return 0.0, False
     if abs(ny[i, j]) >= abs(nx[i, j]):
-        hgt, ok = _column_height(c, i, j, ny[i, j] > 0.0)
+        hgt, ok = _height(c[i], j, ny[i, j] > 0.0)
         if ok:
             return gx * (x0 + (i + 0.5) * dx) + gy * (y0 + hgt * dy), True
     else:
-        hgt, ok = _row_height(c, i, j, nx[i, j] > 0.0)
+        hgt, ok = _height(c[:, j], i, nx[i, j] > 0.0)
         if ok:
             return gx * (x0 + hgt * dx) + gy * (y0 + (j + 0.5) * dy), True
     px, py, ok = segment_midpoint(nx[i, j], ny[i, j], al[i, j], dx, dy)
