@@ -79,15 +79,29 @@ def done(run_dir, spec):
     return json.loads(p.read_text()) if p.exists() else None
 
 
+class SweepError(RuntimeError):
+    """Some runs of a sweep failed; the others finished and are on disk."""
+
+
 def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, desc="runs"):
-    """All specs' results (JSON dicts) in the order given; finished ones are read back."""
+    """All specs' results (JSON dicts) in the order given; finished ones are read back. A run that
+    fails does not stop the others: they go on, and at the end one SweepError names every failed
+    run and why (its time histories so far stay in its .h5; a rerun tries it again)."""
     from tqdm import tqdm
 
     run_dir = Path(out) / "runs"
     run_dir.mkdir(parents=True, exist_ok=True)
     results = {s: done(run_dir, s) for s in specs}
     todo = [s for s in specs if results[s] is None]
+    failed = {}
     bar = tqdm(total=len(specs), initial=len(specs) - len(todo), desc=desc, unit="run", disable=not progress)
+
+    def collect(spec, get):
+        try:
+            results[spec] = get()
+        except Exception as e:         # noqa: BLE001 - any failure of one run is reported at the end
+            failed[spec] = f"{type(e).__name__}: {e}"
+        bar.update(1)
     try:
         if not todo:
             pass
@@ -98,18 +112,19 @@ def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, d
             futs = {client.submit(run_one, str(case_path), s, str(run_dir), pure=False, key=f"run-{s.key}"): s
                     for s in todo}
             for f in dask_completed(list(futs)):
-                results[futs[f]] = f.result()
-                bar.update(1)
+                collect(futs[f], f.result)
         elif jobs <= 1:
             for s in todo:
-                results[s] = run_one(str(case_path), s, run_dir)
-                bar.update(1)
+                collect(s, lambda s=s: run_one(str(case_path), s, run_dir))
         else:
             with ProcessPoolExecutor(jobs) as pool:
                 futs = {pool.submit(run_one, str(case_path), s, str(run_dir)): s for s in todo}
                 for f in as_completed(futs):
-                    results[futs[f]] = f.result()
-                    bar.update(1)
+                    collect(futs[f], f.result)
     finally:
         bar.close()
+    if failed:
+        lines = "\n".join(f"  {s.key}: {why}" for s, why in failed.items())
+        raise SweepError(f"{len(failed)} of {len(specs)} runs failed (the other runs are in {run_dir}; "
+                         f"a rerun tries only the failed and missing ones):\n{lines}")
     return [results[s] for s in specs]

@@ -5,7 +5,7 @@ import time
 import numpy as np
 import pytest
 
-from hybrid.sweep import RunSpec, run_sweep
+from hybrid.sweep import RunSpec, SweepError, run_sweep
 
 
 def specs(omegas):
@@ -16,6 +16,22 @@ def test_keys_are_unique_and_readable():
     a = RunSpec(0.5, "vof", 0.18, 90.0, 0.25, vof_cells=(24, 17))
     b = RunSpec(0.5, "vof", 0.18, 90.0, 1.0, vof_cells=(24, 17))
     assert a.key == "vof_fill18_h90_a0.25_c24x17_w0.5000" and a.key != b.key
+
+
+def test_a_failed_run_does_not_stop_the_others(coarse_fpso, tmp_path):
+    """One run of three cannot be set up: the other two finish and are on disk, and one
+    SweepError names the failed run and why; a rerun of the good ones reads them back."""
+    case, _ = coarse_fpso
+    good = specs([0.45, 0.7])
+    bad = RunSpec(0.5, "no-such-model", 0.37, 90.0, 1.0)
+    out = tmp_path / "sweep"
+    with pytest.raises(SweepError, match=r"1 of 3 runs failed(.|\n)*no-such-model"):
+        run_sweep(case.path, [good[0], bad, good[1]], out, progress=False)
+    assert sorted(p.name for p in (out / "runs").glob("*.json")) == sorted(f"{s.key}.json" for s in good)
+    stamps = [(out / "runs" / f"{s.key}.json").stat().st_mtime_ns for s in good]
+    again = run_sweep(case.path, good, out, progress=False)
+    assert [r["spec"]["omega"] for r in again] == [0.45, 0.7]
+    assert stamps == [(out / "runs" / f"{s.key}.json").stat().st_mtime_ns for s in good]
 
 
 def test_dask_sweep_killed_halfway_then_rerun(coarse_fpso, tmp_path):

@@ -90,11 +90,55 @@ def test_a_surface_on_a_cell_face_does_not_grow_grid_waves():
     assert 0.5 * e0 < emax < 1.1 * e0
 
 
+def test_a_nan_inside_a_sub_step_rolls_the_tank_back():
+    """A NaN that reaches the pressure solve (here put into the interface force) ends the step
+    with a TankError naming the time, and the tank is left at the start of the step, finite."""
+    from vof2d import TankError
+
+    t = Tank(1.0, 0.7, 0.35, cells=(20, 14), initial_surface=lambda x: 0.01 * x)
+    t.advance(0.01, TankMotion())
+    c0, u0, t0 = t.vof.c.copy(), t.u.copy(), t.t
+    good = t._interface_force
+
+    def poisoned(motion, c):
+        iu, iv = good(motion, c)
+        iu[3, 3] = np.nan
+        return iu, iv
+    t._interface_force = poisoned
+    with pytest.raises(TankError, match="rolled back to t = 0.01 s"):
+        t.advance(0.01, TankMotion())
+    assert t.t == t0 and np.array_equal(t.vof.c, c0) and np.array_equal(t.u, u0)
+
+
+def test_the_gas_is_not_spun_up_by_the_liquid_leaving_its_cells():
+    """Near-resonant sway (5 mm at 0.95 w1, 20 s, 50 x 35): the gas above the sloshing water,
+    pushed from one side to the other through a gap as deep as the water, runs at most about
+    as fast as the liquid. With a van Leer face velocity also where both fluids meet, the
+    liquid leaving a control volume handed its velocity difference to the gas left behind,
+    1000 times lighter: gas 4.2 m/s against 0.62 in the liquid (and twice the sub-steps)."""
+    b, h = 1.0, 0.35
+    k = np.pi / b
+    w = 0.95 * np.sqrt(9.81 * k * np.tanh(k * h))
+    t = Tank(b, 0.7, h, cells=(50, 35))
+    gas = liquid = 0.0
+    while t.t < 20.0:
+        tt = t.t
+        t.advance(0.02, TankMotion(a_origin=(-0.005 * w * w * np.sin(w * tt), 0.0)),
+                  TankMotion(a_origin=(-0.005 * w * w * np.sin(w * (tt + 0.02)), 0.0)))
+        c = t.vof.c
+        cu = 0.5 * (np.vstack([c[:1], c]) + np.vstack([c, c[-1:]]))
+        cv = 0.5 * (np.hstack([c[:, :1], c]) + np.hstack([c, c[:, -1:]]))
+        liquid = max(liquid, np.abs(t.u[cu > 0.5]).max(), np.abs(t.v[cv > 0.5]).max())
+        gas = max(gas, np.abs(t.u[cu < 1e-6]).max(), np.abs(t.v[cv < 1e-6]).max())
+    assert liquid > 0.4                       # it is sloshing hard
+    assert gas < 2.5 * liquid
+
+
 @pytest.mark.parametrize("poisson", ["banded", "multigrid"])
 def test_volume_exact_and_fraction_bounded_in_violent_sloshing(poisson):
     """Large resonant sway and roll for 10,000 sub-steps (about 40 s: run-up to the roof and
     breaking): the liquid volume to 1e-10, 0 <= c <= 1 to 1e-12, with the direct pressure solve
-    and with multigrid-CG (stopped at 1e-9, its leftover divergence closed exactly)."""
+    and with multigrid-CG (stopped at 1e-7, its leftover divergence closed exactly)."""
     b, h = 1.0, 0.3
     k = np.pi / b
     w1 = np.sqrt(9.81 * k * np.tanh(k * h))

@@ -55,13 +55,15 @@ def _segment_potential(i, j, c, nx, ny, al, x0, y0, dx, dy, gx, gy):
     that made any surface lying on a cell face grow grid-scale waves under the explicit step."""
     if not 0.0 < c[i, j] < 1.0:
         return 0.0, False
+    # a height more than a cell from the cell's centre belongs to another piece of surface
+    # (a bubble or a drop in the stencil): not used, as in Basilisk
     if abs(ny[i, j]) >= abs(nx[i, j]):
         hgt, ok = _height(c[i], j, ny[i, j] > 0.0)
-        if ok:
+        if ok and abs(hgt - (j + 0.5)) <= 1.0:
             return gx * (x0 + (i + 0.5) * dx) + gy * (y0 + hgt * dy), True
     else:
         hgt, ok = _height(c[:, j], i, nx[i, j] > 0.0)
-        if ok:
+        if ok and abs(hgt - (i + 0.5)) <= 1.0:
             return gx * (x0 + hgt * dx) + gy * (y0 + (j + 0.5) * dy), True
     px, py, ok = segment_midpoint(nx[i, j], ny[i, j], al[i, j], dx, dy)
     if not ok:
@@ -97,12 +99,28 @@ def _phi_face(phi, has, i0, j0, i1, j1, fallback):
 
 @njit(cache=True)
 def mean_interface_potential(c, nx, ny, al, x0, y0, dx, dy, gx, gy):
-    """Mean of G.x over all cells holding surface (0 if none): the level of a surface at rest."""
+    """Mean of G.x over all cells holding surface: the level of a surface at rest. A surface lying
+    exactly on cell faces has no such cell: then the mean over the faces where c jumps, whose
+    centres the interface force takes (0 if c jumps nowhere)."""
     phi = np.empty(c.shape)
     has = np.empty(c.shape, dtype=np.bool_)
     _potentials(c, nx, ny, al, x0, y0, dx, dy, gx, gy, phi, has)
     m = has.sum()
-    return (phi * has).sum() / m if m else 0.0
+    if m:
+        return (phi * has).sum() / m
+    n0, n1 = c.shape
+    s, m = 0.0, 0
+    for f in range(1, n0):
+        for j in range(n1):
+            if c[f, j] != c[f - 1, j]:
+                s += gx * (x0 + f * dx) + gy * (y0 + (j + 0.5) * dy)
+                m += 1
+    for i in range(n0):
+        for g in range(1, n1):
+            if c[i, g] != c[i, g - 1]:
+                s += gx * (x0 + (i + 0.5) * dx) + gy * (y0 + g * dy)
+                m += 1
+    return s / m if m else 0.0
 
 
 @njit(cache=True)

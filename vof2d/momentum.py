@@ -6,7 +6,11 @@ carried by the same mass fluxes, built from the VOF face fluxes of the step
 uniform velocity then stays uniform exactly whatever the density jump, which is what keeps
 a 1000:1 interface free of the spurious momentum exchange of a non-conservative scheme.
 The transported velocity at a control-volume face is upwind-biased with van Leer's limiter
-(second order where smooth, no new extrema).
+(second order where smooth, no new extrema) inside each fluid, and plain upwind where both
+fluids are near: there only the donor's own velocity leaves it, so the gas left behind when
+liquid leaves a control volume keeps its velocity (with the limited value it received the
+difference times the liquid's mass: spurious gas jets of 3-16 times the liquid's speed in
+sloshing, a blow-up at 150-7000 m/s on the FPSO section, and twice the CFL sub-steps).
 Viscous term: div(mu (grad u + grad u^T)) with no-slip walls (mirror ghosts).
 """
 from __future__ import annotations
@@ -28,13 +32,25 @@ def _limited(um, u0, up):
 
 
 @njit(cache=True)
-def _upwind(m, um2, um1, up1, up2, has_m2, has_p2):
-    """Limited value carried by the mass flux m through a control-volume face between the
-    velocities um1 (behind, towards -) and up1 (ahead): upwind of the flux, van Leer-limited
-    with the next value further upwind (um2 or up2) where it exists."""
+def _upwind(m, um2, um1, up1, up2, has_m2, has_p2, mixed):
+    """Value carried by the mass flux m through a control-volume face between the velocities
+    um1 (behind, towards -) and up1 (ahead): upwind of the flux, van Leer-limited with the next
+    value further upwind (um2 or up2) where it exists, except where the face's neighbourhood
+    holds both fluids (mixed): there plain upwind. A limited value is not the donor's own
+    velocity: when liquid leaves a control volume, the difference times the liquid's mass
+    goes to the gas left behind, 1000 times lighter (10 cm/s became 50-500 m/s of gas in
+    violent sloshing on the FPSO section)."""
     if m > 0.0:
-        return _limited(um2, um1, up1) if has_m2 else um1
-    return _limited(up2, up1, um1) if has_p2 else up1
+        return _limited(um2, um1, up1) if has_m2 and not mixed else um1
+    return _limited(up2, up1, um1) if has_p2 and not mixed else up1
+
+
+@njit(cache=True)
+def _mixed(a, b, c, d):
+    """Whether densities a..d differ by more than 1 % of the largest (both fluids near)."""
+    hi = max(max(a, b), max(c, d))
+    lo = min(min(a, b), min(c, d))
+    return hi - lo > 0.01 * hi
 
 
 @njit(cache=True)
@@ -56,14 +72,16 @@ def transport_momentum(u, v, rho_c, mx, my, dx, dy, rho_min, rho_max, u_out, v_o
         for g in range(1, n1):
             m = 0.5 * (my[f - 1, g] + my[f, g])
             gm[f, g] = m
+            mix = _mixed(rho_c[f - 1, g - 1], rho_c[f, g - 1], rho_c[f - 1, g], rho_c[f, g])
             gp[f, g] = m * _upwind(m, u[f, g - 2] if g >= 2 else 0.0, u[f, g - 1], u[f, g],
-                                   u[f, g + 1] if g + 1 < n1 else 0.0, g >= 2, g + 1 < n1)
+                                   u[f, g + 1] if g + 1 < n1 else 0.0, g >= 2, g + 1 < n1, mix)
     for j in range(n1):
         for i in range(n0):
             m = 0.5 * (mx[i, j] + mx[i + 1, j])
             cm[i] = m
+            mix = _mixed(rho_c[max(i - 1, 0), j], rho_c[i, j], rho_c[min(i + 1, n0 - 1), j], rho_c[i, j])
             cp[i] = m * _upwind(m, u[i - 1, j] if i >= 1 else 0.0, u[i, j], u[i + 1, j],
-                                u[i + 2, j] if i + 2 <= n0 else 0.0, i >= 1, i + 2 <= n0)
+                                u[i + 2, j] if i + 2 <= n0 else 0.0, i >= 1, i + 2 <= n0, mix)
         for f in range(1, n0):
             rho0 = 0.5 * (rho_c[f - 1, j] + rho_c[f, j])
             mom = rho0 * u[f, j] + (cp[f - 1] - cp[f] + gp[f, j] - gp[f, j + 1]) * inv
@@ -85,14 +103,16 @@ def transport_momentum(u, v, rho_c, mx, my, dx, dy, rho_min, rho_max, u_out, v_o
         for g in range(1, n1):
             m = 0.5 * (mx[fx, g - 1] + mx[fx, g])
             gm[fx, g] = m
+            mix = _mixed(rho_c[fx - 1, g - 1], rho_c[fx, g - 1], rho_c[fx - 1, g], rho_c[fx, g])
             gp[fx, g] = m * _upwind(m, v[fx - 2, g] if fx >= 2 else 0.0, v[fx - 1, g], v[fx, g],
-                                    v[fx + 1, g] if fx + 1 < n0 else 0.0, fx >= 2, fx + 1 < n0)
+                                    v[fx + 1, g] if fx + 1 < n0 else 0.0, fx >= 2, fx + 1 < n0, mix)
     for i in range(n0):
         for jc in range(n1):
             m = 0.5 * (my[i, jc] + my[i, jc + 1])
             cm[jc] = m
+            mix = _mixed(rho_c[i, max(jc - 1, 0)], rho_c[i, jc], rho_c[i, min(jc + 1, n1 - 1)], rho_c[i, jc])
             cp[jc] = m * _upwind(m, v[i, jc - 1] if jc >= 1 else 0.0, v[i, jc], v[i, jc + 1],
-                                 v[i, jc + 2] if jc + 2 <= n1 else 0.0, jc >= 1, jc + 2 <= n1)
+                                 v[i, jc + 2] if jc + 2 <= n1 else 0.0, jc >= 1, jc + 2 <= n1, mix)
         for g in range(1, n1):
             rho0 = 0.5 * (rho_c[i, g - 1] + rho_c[i, g])
             mom = rho0 * v[i, g] + (cp[g - 1] - cp[g] + gp[i, g] - gp[i + 1, g]) * inv

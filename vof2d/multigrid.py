@@ -281,12 +281,18 @@ def _pcg(bx, by, Ss, F2s, E2s, cinv, n1c, r, z, b, x0, tol, max_iter, sweeps, ov
     n = (r.shape[0] - 2) * (r.shape[1] - 2)
     bnorm = np.sqrt(_dot(b, b))
     p = x0.copy()
+    if not np.isfinite(bnorm):         # a NaN or overflow upstream: fail at once
+        return p, -1, bnorm
     if bnorm == 0.0:
         return np.zeros_like(b), 0, 0.0
     q = np.zeros_like(b)
     d = np.zeros_like(b)
     _apply(bx, by, p, q)
     r[:] = b - q
+    res = np.sqrt(_dot(r, r)) / bnorm
+    if res <= tol:                 # the start is already the solution (an exact guess)
+        _zero_mean(p, n)
+        return p, 0, res
     _split(r, F2s[0])
     _vcycle(Ss, F2s, E2s, cinv, n1c, sweeps, over)
     _merge(E2s[0], z)
@@ -308,6 +314,10 @@ def _pcg(bx, by, Ss, F2s, E2s, cinv, n1c, r, z, b, x0, tol, max_iter, sweeps, ov
         _merge(E2s[0], z)
         rz = _direction(z, r, d, rz, False)
     return p, -1, np.sqrt(_dot(r, r)) / bnorm
+
+
+class PressureSolveError(RuntimeError):
+    """The iterative pressure solve did not converge (a NaN in its right-hand side, or stalled)."""
 
 
 class AggregationMultigrid:
@@ -357,7 +367,7 @@ class AggregationMultigrid:
         p, it, res = _pcg(self._bx0, self._by0, self.S, self.F2, self.E2, cinv, self.shapes[-1][1], self._r,
                           self._z, b, x0, self.tol, self.max_iter, self.sweeps, self.over, self.accept)
         if it < 0:
-            raise RuntimeError(f"pressure multigrid-CG did not reach {self.tol:g} in {self.max_iter} iterations "
+            raise PressureSolveError(f"pressure multigrid-CG did not reach {self.tol:g} in {self.max_iter} iterations "
                                f"(residual {res:.2e})")
         self.iterations += it
         self.solves += 1

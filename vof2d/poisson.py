@@ -8,8 +8,8 @@ round-off, which the VOF advection needs to conserve volume exactly: the direct 
 after one step of iterative refinement, multigrid-CG after close_divergence.
 
 - conjugate gradients preconditioned by an aggregation multigrid V-cycle (vof2d.multigrid), the
-  default: in a tank sub-step iterated to a relative residual of 1e-9 from the last pressure
-  (8 iterations), then close_divergence. Whole tank runs, FPSO section: 0.68 against 1.07 us
+  default: in a tank sub-step iterated to a relative residual of 1e-7 from the last pressure
+  (6 iterations), then close_divergence. Whole tank runs, FPSO section: 0.68 against 1.07 us
   per cell-step banded at 48 x 34, 1.46 against 1.56 at 24 x 17, 0.61 against 1.28 at 64 x 44;
   from zero to 1e-14: 4.5 ms at 100 x 70 and 15.6 ms at 190 x 130 (13-14 iterations);
 - banded Cholesky (LAPACK pbtrf through scipy) with the cells numbered along the shorter side,
@@ -24,8 +24,11 @@ from scipy.linalg import cho_solve_banded, cholesky_banded
 
 # Relative residual multigrid-CG is iterated to inside a tank sub-step: the projected velocity's
 # leftover divergence is then removed exactly by close_divergence, so the volume does not need
-# the solve's round-off floor (1e-14: 12.0 iterations a solve at 100 x 70; 1e-9: 7.9).
-TANK_TOL = 1e-9
+# the solve's round-off floor (1e-14: 12.0 iterations a solve at 100 x 70; 1e-9: 8.1; 1e-7:
+# 6.3, the velocity then within about 1e-7 of its scale, the forced-roll check unchanged to
+# 0.02 %). A tank at rest stays exactly at rest: its first pressure is the exact hydrostatic
+# one and CG then stops before its first iteration.
+TANK_TOL = 1e-7
 
 
 @njit(cache=True)
@@ -34,7 +37,7 @@ def close_divergence(u, v, dx, dy):
     v (n0, n1+1), wall faces zero), exactly: each column's v faces carry their cells' residuals
     upwards, the top row's u faces carry the columns' sums to the right, and the last cell keeps
     their total, which the walls make zero to round-off. The change is of the order of the
-    solve's residual (1e-9 relative), and it lets the VOF split conserve volume to round-off
+    solve's residual (1e-7 relative), and it lets the VOF split conserve volume to round-off
     without iterating the solve to its round-off floor."""
     n0, n1 = v.shape[0], u.shape[1]
     for i in range(n0):

@@ -6,7 +6,7 @@ One sub-step:
   3. viscous stresses, the rotational body forces (vof2d.frame) and the uniform one as a
      well-balanced interface force (vof2d.gravity), explicit;
   4. projection with the variable-density operator div((1/rho) grad p) (vof2d.poisson:
-     multigrid-preconditioned CG to a relative residual of 1e-9; banded Cholesky or sparse LU
+     multigrid-preconditioned CG to a relative residual of 1e-7; banded Cholesky or sparse LU
      on request), the leftover divergence then closed exactly
      (poisson.close_divergence): the new velocity is divergence-free to round-off, so step 1
      conserves volume exactly. The face-by-face arithmetic between the stages is in
@@ -28,6 +28,7 @@ from .faces import correct, explicit_update, max_abs, pressure_system, rotation_
 from .frame import TankMotion
 from .gravity import interface_force, mean_interface_potential
 from .loads import Loads, _extrapolate, momenta, substep_loads
+from .multigrid import PressureSolveError
 from .plic import reconstruct
 from .poisson import TANK_TOL, PressureSolver, close_divergence
 from .momentum import transport_momentum, viscous_forces
@@ -184,7 +185,10 @@ class Tank:
 
     def stable_substep(self, motion, umax=None):
         """The largest stable sub-step (s) under the motion; umax: the largest speed, if known."""
-        umax = max(max_abs(self.u, self.v) if umax is None else umax, 1e-12)
+        umax = max_abs(self.u, self.v) if umax is None else umax
+        if not math.isfinite(umax):
+            raise TankError(f"NaN in the velocity at t = {self.t:.4g} s, before the sub-step")
+        umax = max(umax, 1e-12)
         h = self.cfl * min(self.dx, self.dy) / umax
         nu = max(self.liquid.viscosity, self.gas.viscosity)
         h = min(h, 0.2 * min(self.dx, self.dy) ** 2 / nu)
@@ -217,7 +221,7 @@ class Tank:
 
     def _project(self, us, vs, ru, rv, h):
         """div((1/rho) grad p) = div(u*)/h with the variable-coefficient operator (vof2d.poisson:
-        direct, or multigrid-CG to a relative residual of 1e-9), then the leftover divergence
+        direct, or multigrid-CG to a relative residual of 1e-7), then the leftover divergence
         closed exactly (poisson.close_divergence), so the corrected velocity is divergence-free
         to round-off (what the VOF advection needs to conserve volume exactly)."""
         # pin the constant mode in the emptiest cell k: k then takes the round-off of the whole
@@ -256,7 +260,12 @@ class Tank:
             h = (end - self.t) / n_left
             mid = motion if motion_end is None else motion.mix(motion_end, s + 0.5 * h / dt)
             before = momenta(self)
-            self._substep(h, mid)
+            try:
+                self._substep(h, mid)
+            except PressureSolveError as e:          # a NaN reached the pressure solve
+                self._restore(backup)
+                raise TankError(f"the sub-step at t = {self.t:.4g} s failed ({e}); state rolled back to "
+                                f"t = {start_t:.4g} s. Lower the coupling step or refine the grid") from e
             self.t += h
             self.steps += 1
             umax = max_abs(self.u, self.v)
