@@ -10,7 +10,7 @@ The transported velocity at a control-volume face is upwind-biased with van Leer
 fluids are near: there only the donor's own velocity leaves it, so the gas left behind when
 liquid leaves a control volume keeps its velocity (with the limited value it received the
 difference times the liquid's mass: spurious gas jets of 3-16 times the liquid's speed in
-sloshing, a blow-up at 150-7000 m/s on the FPSO section, and twice the CFL sub-steps).
+sloshing, gas at 150-300 m/s and a blow-up on the FPSO section, and twice the CFL sub-steps).
 Viscous term: div(mu (grad u + grad u^T)) with no-slip walls (mirror ghosts).
 """
 from __future__ import annotations
@@ -38,8 +38,7 @@ def _upwind(m, um2, um1, up1, up2, has_m2, has_p2, mixed):
     value further upwind (um2 or up2) where it exists, except where the face's neighbourhood
     holds both fluids (mixed): there plain upwind. A limited value is not the donor's own
     velocity: when liquid leaves a control volume, the difference times the liquid's mass
-    goes to the gas left behind, 1000 times lighter (10 cm/s became 50-500 m/s of gas in
-    violent sloshing on the FPSO section)."""
+    goes to the gas left behind, 1000 times lighter."""
     if m > 0.0:
         return _limited(um2, um1, up1) if has_m2 and not mixed else um1
     return _limited(up2, up1, um1) if has_p2 and not mixed else up1
@@ -79,6 +78,7 @@ def transport_momentum(u, v, rho_c, mx, my, dx, dy, rho_min, rho_max, u_out, v_o
         for i in range(n0):
             m = 0.5 * (mx[i, j] + mx[i + 1, j])
             cm[i] = m
+            # the cells of the two control volumes this face separates (the middle one twice)
             mix = _mixed(rho_c[max(i - 1, 0), j], rho_c[i, j], rho_c[min(i + 1, n0 - 1), j], rho_c[i, j])
             cp[i] = m * _upwind(m, u[i - 1, j] if i >= 1 else 0.0, u[i, j], u[i + 1, j],
                                 u[i + 2, j] if i + 2 <= n0 else 0.0, i >= 1, i + 2 <= n0, mix)
@@ -110,6 +110,7 @@ def transport_momentum(u, v, rho_c, mx, my, dx, dy, rho_min, rho_max, u_out, v_o
         for jc in range(n1):
             m = 0.5 * (my[i, jc] + my[i, jc + 1])
             cm[jc] = m
+            # the cells of the two control volumes this face separates (the middle one twice)
             mix = _mixed(rho_c[i, max(jc - 1, 0)], rho_c[i, jc], rho_c[i, min(jc + 1, n1 - 1)], rho_c[i, jc])
             cp[jc] = m * _upwind(m, v[i, jc - 1] if jc >= 1 else 0.0, v[i, jc], v[i, jc + 1],
                                  v[i, jc + 2] if jc + 2 <= n1 else 0.0, jc >= 1, jc + 2 <= n1, mix)
