@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hybrid.sweep import RunSpec, done, run_sweep
+from hybrid.sweep import RunSpec, SweepError, done, run_sweep
 
 ROOT = Path(__file__).parents[1]
 FILLS = (0.18, 0.37, 0.56)
@@ -90,7 +90,10 @@ def main():
         if a.limit is not None:
             todo = todo[:a.limit]
         t0 = time.perf_counter()
-        run_sweep(a.case, todo, a.out, jobs=a.jobs, desc="flagship sweep")
+        try:
+            run_sweep(a.case, todo, a.out, jobs=a.jobs, desc="flagship sweep")
+        except SweepError as e:            # the finished runs are still worth reporting
+            print(e)
         print(f"this invocation: {len(todo)} runs in {time.perf_counter() - t0:.0f} s wall on {a.jobs} processes")
     report(specs, run_dir, a.jobs)
     meta = Path(a.out) / "sweep.json"

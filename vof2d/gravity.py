@@ -85,6 +85,18 @@ def _potentials(c, nx, ny, al, x0, y0, dx, dy, gx, gy, phi, has):
 
 
 @njit(cache=True)
+def _x_face_potential(f, j, x0, y0, dx, dy, gx, gy):
+    """G.x at the centre of x-face (f, j)."""
+    return gx * (x0 + f * dx) + gy * (y0 + (j + 0.5) * dy)
+
+
+@njit(cache=True)
+def _y_face_potential(i, g, x0, y0, dx, dy, gx, gy):
+    """G.x at the centre of y-face (i, g)."""
+    return gx * (x0 + (i + 0.5) * dx) + gy * (y0 + g * dy)
+
+
+@njit(cache=True)
 def _phi_face(phi, has, i0, j0, i1, j1, fallback):
     """G.x at the face between two cells: the mean over those that hold surface, else fallback
     (the face centre's, where c jumps without an interface cell)."""
@@ -113,12 +125,12 @@ def mean_interface_potential(c, nx, ny, al, x0, y0, dx, dy, gx, gy):
     for f in range(1, n0):
         for j in range(n1):
             if c[f, j] != c[f - 1, j]:
-                s += gx * (x0 + f * dx) + gy * (y0 + (j + 0.5) * dy)
+                s += _x_face_potential(f, j, x0, y0, dx, dy, gx, gy)
                 m += 1
     for i in range(n0):
         for g in range(1, n1):
             if c[i, g] != c[i, g - 1]:
-                s += gx * (x0 + (i + 0.5) * dx) + gy * (y0 + g * dy)
+                s += _y_face_potential(i, g, x0, y0, dx, dy, gx, gy)
                 m += 1
     return s / m if m else 0.0
 
@@ -136,7 +148,7 @@ def interface_force(c, nx, ny, al, x0, y0, dx, dy, gx, gy, drho, fu, fv):
             if dc == 0.0:
                 fu[f, j] = 0.0
             else:
-                p = _phi_face(phi, has, f - 1, j, f, j, gx * (x0 + f * dx) + gy * (y0 + (j + 0.5) * dy))
+                p = _phi_face(phi, has, f - 1, j, f, j, _x_face_potential(f, j, x0, y0, dx, dy, gx, gy))
                 fu[f, j] = -p * drho * dc / dx
     for i in range(n0):
         for g in range(1, n1):
@@ -144,5 +156,5 @@ def interface_force(c, nx, ny, al, x0, y0, dx, dy, gx, gy, drho, fu, fv):
             if dc == 0.0:
                 fv[i, g] = 0.0
             else:
-                p = _phi_face(phi, has, i, g - 1, i, g, gx * (x0 + (i + 0.5) * dx) + gy * (y0 + g * dy))
+                p = _phi_face(phi, has, i, g - 1, i, g, _y_face_potential(i, g, x0, y0, dx, dy, gx, gy))
                 fv[i, g] = -p * drho * dc / dy
