@@ -2,16 +2,21 @@
 production grid, 3 fillings x 30 frequencies, on --jobs processes, and where its time goes.
 
     python benchmarks/flagship_sweep.py [--jobs 2] [--cells 190 130] [--out results/flagship]
-                                        [--limit N] [--part K/N] [--report]
+                                        [--limit N] [--part K/N] [--report] [--multisine]
 
 One result file per run under OUT/runs (hybrid.sweep): a rerun reads finished runs back, so the
 sweep can be stopped and resumed across sessions. The runs are ordered so that any first part of
 the sweep spans the frequency range of every filling. Prints, from the runs' own records, each
-run's simulated and wall time, then the totals: the wall time of the finished runs on --jobs
-processes (sum / jobs) and, while runs are left, the whole sweep's at the finished runs' mean.
+run's simulated, wall and CPU time, its VOF sub-steps and where its wall time went (tanks, ship
+with the radiation memory, recording), then the totals: the CPU time of the finished runs on
+--jobs processes (sum / jobs; CPU rather than wall, so that a run sharing the machine with other
+work is not counted slow) and, while runs are left, the whole sweep's at the finished runs' mean.
 --part K/N: only every N-th run from the K-th (0-based), so that N invocations (on one machine or
 on several sharing OUT) split the sweep between them. --report: only the figures of the runs on
-disk, nothing run.
+disk, nothing run. --multisine: instead of the 90 regular runs, one run per filling in a periodic
+white-noise sea whose harmonics are the sweep's 30 frequencies (Hs 4 m: 0.26 m a component, 1 m
+rms), its RAO the cross-spectral estimate over its last two periods, reported next to the
+regular runs' with its coherence.
 """
 from __future__ import annotations
 
@@ -22,12 +27,16 @@ from pathlib import Path
 
 import numpy as np
 
-from hybrid.sweep import RunSpec, SweepError, done, run_sweep
+from hybrid.sweep import MultisineSpec, RunSpec, SweepError, done, run_sweep
 
 ROOT = Path(__file__).parents[1]
 FILLS = (0.18, 0.37, 0.56)
 OMEGAS = np.round(np.linspace(0.30, 1.17, 30), 4)        # rad/s, 0.03 apart
 MAX_DURATION = 800.0                                      # s, as `hybrid compare`'s VOF runs
+MS_PERIOD = 2 * np.pi / 0.03                              # s: harmonics 0.03 rad/s apart, on OMEGAS
+MS_BAND = (0.285, 1.185)                                  # rad/s: the harmonics 0.30 ... 1.17
+MS_HS = 4.0                                               # m
+MS_DURATION = 200.0 + 2 * MS_PERIOD                       # s: 200 s of start-up, two periods analysed
 
 
 def specs_in_order(cells):
@@ -40,29 +49,88 @@ def specs_in_order(cells):
     return out
 
 
+def multisine_specs(cells):
+    return [MultisineSpec(MS_HS, float(MS_PERIOD), MS_BAND, float(MS_DURATION), "vof", fill, vof_cells=tuple(cells))
+            for fill in FILLS]
+
+
+def report_multisine(ms_specs, specs, run_dir, jobs):
+    """Each filling's one-run roll RAO at the sweep's frequencies, next to the regular runs' there."""
+    regular = {(s.fill, s.omega): done(run_dir, s) for s in specs}
+    cpus = []
+    for ms in ms_specs:
+        r = done(run_dir, ms)
+        if r is None:
+            print(f"multisine {100 * ms.fill:.0f} %: not run")
+            continue
+        cpu, parts, sub = _cost(r)
+        cpus.append(cpu)
+        print(f"\nmultisine {100 * ms.fill:.0f} %: {r['duration_s']:.0f} s simulated, {cpu:.0f} s CPU "
+              f"({cpu / r['duration_s']:.3f} s per simulated s, {sub:,} VOF sub-steps)")
+        w = np.asarray(r["omega_rad_s"])
+        h = np.asarray(r["rao_real"])[:, 3] + 1j * np.asarray(r["rao_imag"])[:, 3]
+        coh = np.asarray(r["coherence"])[:, 3]
+        print(f"{'omega':>6s} {'multisine (deg/m)':>17s} {'coherence':>9s} {'regular 1 m (deg/m)':>19s}")
+        for om in OMEGAS:
+            k = int(np.argmin(abs(w - om)))
+            reg = regular.get((ms.fill, float(om)))
+            reg_s = f"{np.degrees(abs(complex(reg['rao_real'][3], reg['rao_imag'][3]))):19.3f}" if reg else f"{'-':>19s}"
+            print(f"{om:6.3f} {np.degrees(abs(h[k])):17.3f} {coh[k]:9.3f} {reg_s}")
+    if cpus:
+        print(f"\nmultisine: {len(cpus)} runs, {sum(cpus):.0f} s CPU; on {jobs} processes at least "
+              f"{max(sum(cpus) / jobs, max(cpus)) / 60:.1f} min")
+
+
+def _cost(r):
+    """A run's cost from its record: CPU seconds (wall where the record predates them) and the parts."""
+    cpu = r.get("cpu_time_s", r["wall_time_s"])
+    parts = {k: r.get(f"time_{k}_s") for k in ("tanks", "ship", "record")}
+    return cpu, parts, r.get("vof_substeps")
+
+
 def report(specs, run_dir, jobs):
     rows = [(s, done(run_dir, s)) for s in specs]
     fin = [(s, r) for s, r in rows if r is not None]
-    print(f"{'fill':>5s} {'omega':>6s} {'simulated (s)':>13s} {'wall (s)':>9s} {'s/sim-s':>8s} {'settled':>8s} "
-          f"{'roll (deg/m)':>12s}")
+    print(f"{'fill':>5s} {'omega':>6s} {'simulated (s)':>13s} {'wall (s)':>9s} {'cpu (s)':>8s} {'s/sim-s':>8s} "
+          f"{'sub-steps':>9s} {'ms/sub':>7s} {'tanks %':>7s} {'ship %':>7s} {'settled':>8s} {'roll (deg/m)':>12s}")
     for s, r in sorted(fin, key=lambda x: (x[0].fill, x[0].omega)):
         roll = np.degrees(abs(complex(r["rao_real"][3], r["rao_imag"][3])))
-        print(f"{100 * s.fill:4.0f}% {s.omega:6.3f} {r['duration_s']:13.0f} {r['wall_time_s']:9.1f} "
-              f"{r['wall_time_s'] / r['duration_s']:8.3f} {str(r['settled']):>8s} {roll:12.3f}")
+        cpu, parts, sub = _cost(r)
+        wall = r["wall_time_s"]
+        share = (lambda k: f"{100 * parts[k] / wall:7.1f}" if parts[k] is not None else f"{'-':>7s}")
+        per_sub = f"{1e3 * parts['tanks'] / sub:7.2f}" if sub else f"{'-':>7s}"
+        print(f"{100 * s.fill:4.0f}% {s.omega:6.3f} {r['duration_s']:13.0f} {wall:9.1f} {cpu:8.1f} "
+              f"{cpu / r['duration_s']:8.3f} {sub or '-':>9} {per_sub} {share('tanks')} {share('ship')} "
+              f"{str(r['settled']):>8s} {roll:12.3f}")
     if not fin:
         print("no finished runs")
         return
-    wall = sum(r["wall_time_s"] for _, r in fin)
+    cpu = sum(_cost(r)[0] for _, r in fin)
     sim = sum(r["duration_s"] for _, r in fin)
-    print(f"\n{len(fin)} of {len(specs)} runs finished: {sim:.0f} s simulated in {wall:.0f} s of run wall time "
-          f"({wall / sim:.3f} s per simulated s, {wall / len(fin):.0f} s a run); on {jobs} processes "
-          f"{wall / jobs / 3600:.2f} h")
+    print(f"\n{len(fin)} of {len(specs)} runs finished: {sim:.0f} s simulated in {cpu:.0f} s of run CPU time "
+          f"({cpu / sim:.3f} s per simulated s, {cpu / len(fin):.0f} s a run); on {jobs} processes "
+          f"{cpu / jobs / 3600:.2f} h")
+    timed = [r for _, r in fin if r.get("time_tanks_s") is not None]
+    if timed:
+        wall = sum(r["wall_time_s"] for r in timed)
+        parts = {k: sum(r[f"time_{k}_s"] for r in timed) for k in ("tanks", "ship", "record")}
+        sub = sum(r.get("vof_substeps", 0) for r in timed)
+        rest = wall - sum(parts.values())
+        print(f"where the wall time of the {len(timed)} timed runs went ({wall:.0f} s): VOF tanks "
+              f"{100 * parts['tanks'] / wall:.1f} % ({sub:,} sub-steps, {1e3 * parts['tanks'] / sub:.2f} ms each), "
+              f"ship (wave force, Cummins steps, radiation memory) {100 * parts['ship'] / wall:.1f} %, "
+              f"recording {100 * parts['record'] / wall:.1f} %, loop {100 * rest / wall:.1f} %")
+    by_fill = {}
+    for s, r in fin:
+        by_fill.setdefault(s.fill, []).append(_cost(r)[0])
+    print("CPU time by filling: " + ", ".join(f"{100 * f:.0f} %: {len(v)} runs, {sum(v):.0f} s"
+                                             for f, v in sorted(by_fill.items())))
     if len(fin) < len(specs):
-        whole = wall / len(fin) * len(specs) / jobs
+        whole = cpu / len(fin) * len(specs) / jobs
         print(f"the whole sweep at the finished runs' mean: {whole / 3600:.1f} h on {jobs} processes "
               f"({whole / 600:.0f}x the 10-minute target)")
     else:
-        print(f"the whole sweep: {wall / jobs / 3600:.2f} h on {jobs} processes ({wall / jobs / 600:.1f}x the "
+        print(f"the whole sweep: {cpu / jobs / 3600:.2f} h on {jobs} processes ({cpu / jobs / 600:.1f}x the "
               f"10-minute target)")
 
 
@@ -75,6 +143,7 @@ def main():
     p.add_argument("--limit", type=int, default=None, help="run at most this many of the unfinished runs")
     p.add_argument("--part", default="0/1", help="K/N: run only the runs K, K + N, K + 2N, ... (0-based)")
     p.add_argument("--report", action="store_true", help="only report the runs on disk")
+    p.add_argument("--multisine", action="store_true", help="one periodic white-noise run per filling instead")
     a = p.parse_args()
     if a.jobs < 1:
         raise SystemExit("--jobs must be at least 1")
@@ -84,9 +153,10 @@ def main():
     except (ValueError, AssertionError):
         raise SystemExit(f"--part must be K/N with 0 <= K < N (got {a.part!r})")
     specs = specs_in_order(a.cells)
+    ms_specs = multisine_specs(a.cells)
     run_dir = Path(a.out) / "runs"
     if not a.report:
-        todo = [s for s in specs[part::parts] if done(run_dir, s) is None]
+        todo = [s for s in (ms_specs if a.multisine else specs)[part::parts] if done(run_dir, s) is None]
         if a.limit is not None:
             todo = todo[:a.limit]
         t0 = time.perf_counter()
@@ -96,6 +166,7 @@ def main():
             print(e)
         print(f"this invocation: {len(todo)} runs in {time.perf_counter() - t0:.0f} s wall on {a.jobs} processes")
     report(specs, run_dir, a.jobs)
+    report_multisine(ms_specs, specs, run_dir, a.jobs)
     meta = Path(a.out) / "sweep.json"
     meta.write_text(json.dumps({"cells": list(a.cells), "fills": FILLS, "omegas": OMEGAS.tolist(),
                                 "max_duration_s": MAX_DURATION}))

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 
@@ -147,8 +148,11 @@ def cmd_rao(args):
     tag = f"{args.domain}_{setup.model}" + ("" if setup.fill is None else f"_fill{100 * setup.fill:.0f}")
     out = Path(args.out) if args.out else _out_dir(case, None) / f"rao_{tag}"
     out.mkdir(parents=True, exist_ok=True)
+    coherence = None
     if args.domain == "freq":
         rao = frequency_domain(setup, omegas, args.heading)
+    elif args.domain == "multisine":
+        omegas, rao, coherence = _multisine_rao(args, case, setup, omegas, out)
     else:
         from .sweep import RunSpec, run_sweep
 
@@ -161,6 +165,9 @@ def cmd_rao(args):
         if unsettled:
             print(f"warning: not settled within max_duration at omega = {', '.join(unsettled)} rad/s", file=sys.stderr)
     header, rows = rao_table(omegas, rao)
+    if coherence is not None:
+        header += [f"{d}_coherence" for d in DOFS]
+        rows = [row + list(c) for row, c in zip(rows, coherence)]
     write_csv(out / "rao.csv", header, rows)
     from .compare import tank_marks
 
@@ -177,6 +184,35 @@ def cmd_rao(args):
     print(png)
     print(out / "rao.csv")
     return 0
+
+
+def _multisine_rao(args, case, setup, omegas, out):
+    """One run in a periodic white-noise sea whose harmonics are 2 pi / period apart, period from
+    the --omega grid's spacing, over the grid's range: its cross-spectral RAO at the harmonics, and
+    the coherence over the analysed periods."""
+    from .sweep import MultisineSpec, run_sweep
+
+    if args.hs is not None and not args.hs > 0:
+        raise CaseError(f"--hs {args.hs}: the significant wave height must be positive, in m")
+    if args.periods < 1:
+        raise CaseError(f"--periods {args.periods}: give at least one period to analyse")
+    dw = float(omegas[1] - omegas[0])
+    period = 2 * math.pi / dw
+    band = (float(omegas[0]) - 0.25 * dw, float(omegas[-1]) + 0.25 * dw)
+    db = setup.ship.database
+    band = (max(band[0], float(db.omega[0])), min(band[1], float(db.omega[-1])))
+    spec = MultisineSpec(args.hs or 4.0, period, band, 200.0 + args.periods * period, setup.model, setup.fill,
+                         args.heading, damping_ratio=args.tank_damping, gamma=args.gamma)
+    if not args.quiet:
+        n = int(math.floor(band[1] / dw) - math.ceil(band[0] / dw) + 1)
+        print(f"multisine: {n} harmonics {dw:.4g} rad/s apart (period {period:.1f} s), Hs {spec.hs:g} m, "
+              f"{spec.duration:.0f} s simulated")
+    (r,) = run_sweep(case.path, [spec], out, jobs=1, scheduler=args.scheduler, progress=not args.quiet,
+                     desc="RAO (multisine)")
+    w = np.asarray(r["omega_rad_s"])
+    keep = (w >= band[0]) & (w <= band[1])
+    rao = (np.asarray(r["rao_real"]) + 1j * np.asarray(r["rao_imag"]))[keep]
+    return w[keep], rao, np.asarray(r["coherence"])[keep]
 
 
 def cmd_tanks(args):
@@ -362,8 +398,12 @@ def build_parser():
     u.set_defaults(func=cmd_run)
     a = sub.add_parser("rao", help="RAOs in the time domain (one run per frequency) or the frequency domain")
     a.add_argument("case")
-    a.add_argument("--domain", choices=("time", "freq"), default="freq")
+    a.add_argument("--domain", choices=("time", "freq", "multisine"), default="freq",
+                   help="time: one regular-wave run per frequency; multisine: one run in a periodic white-noise "
+                        "sea on the grid's spacing, its cross-spectral RAO and coherence")
     a.add_argument("--omega", default="0.3:1.2:19", help="START:STOP:N in rad/s (default 0.3:1.2:19)")
+    a.add_argument("--hs", type=float, help="multisine: significant wave height, m (default 4)")
+    a.add_argument("--periods", type=int, default=2, help="multisine: periods analysed after 200 s (default 2)")
     a.add_argument("--jobs", type=int, default=1, help="parallel processes for the time domain")
     a.add_argument("--scheduler", help="address of a Dask distributed scheduler to run the time domain on "
                                        "(pip install dask[distributed])")

@@ -54,6 +54,20 @@ def responding(X, tol=0.01):
     return out
 
 
+def window_change(x_last, x_prev, omega, amplitude, g=9.81, floor=0.05):
+    """The largest window-to-window change of a responding DOF, relative to its amplitude or, if
+    larger, to `floor` of the wave's own scale: the amplitude for translations, the deep-water wave
+    slope k a = omega^2 a / g for rotations. Without the floor a DOF the wave hardly moves never
+    settles to 1 % of itself: in beam seas the FPSO's yaw (2-4 % of the roll, 0.02 k a, driven
+    by the difference between its two tanks) kept changing 13-200 % window to window, and held
+    runs whose roll had settled to 0.2 % to their maximum duration."""
+    k = omega**2 / g
+    scale = np.array([amplitude] * 3 + [k * amplitude] * 3)
+    mask = responding(x_last)
+    den = np.maximum(np.abs(x_last), floor * scale)
+    return float(np.max(np.abs(x_last - x_prev)[mask] / den[mask]))
+
+
 @dataclass
 class Setup:
     """What every run of one sweep shares: the ship for the tank model, and how to make tanks."""
@@ -104,15 +118,17 @@ class RegularResult:
     heading_deg: float
     rao: np.ndarray                  # (6,) complex, per metre of wave amplitude (rad/m for rotations)
     settled: bool
-    change: float                    # largest window-to-window change of a responding DOF
+    change: float                    # window_change() at the end
     duration: float
     wall_time: float
     history: dict | None = None
+    cost: dict | None = None         # CoupledRun.timing_attrs(): CPU time, where the wall time went
 
     def to_json(self):
         return {"omega_rad_s": self.omega, "amplitude_m": self.amplitude, "heading_deg": self.heading_deg,
                 "rao_real": self.rao.real.tolist(), "rao_imag": self.rao.imag.tolist(), "settled": self.settled,
-                "window_change": self.change, "duration_s": self.duration, "wall_time_s": self.wall_time}
+                "window_change": self.change, "duration_s": self.duration, **(self.cost or {}),
+                "wall_time_s": self.wall_time}
 
 
 def plane_for_heading(heading_deg):
@@ -141,8 +157,7 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     while True:
         h = run.run(duration, progress)
         x_last, x_prev = window_fits(h["t"], h["x"], omega, sim.fit_periods)
-        mask = responding(x_last)
-        change = float(np.max(np.abs(x_last - x_prev)[mask] / np.abs(x_last)[mask]))
+        change = window_change(x_last, x_prev, omega, amplitude, setup.case.g)
         if change <= tol:
             settled = True
             break
@@ -150,9 +165,10 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
             break
         duration = min(duration + 2 * sim.fit_periods * T, max_duration)
     rao = x_last / amplitude
-    rec.flush(complete=True, settled=settled, window_change=change, wall_time_s=run.wall_time,
-              rao_real=rao.real, rao_imag=rao.imag)
-    return RegularResult(omega, amplitude, heading_deg, rao, settled, change, float(h["t"][-1]), run.wall_time, h)
+    cost = run.timing_attrs()
+    rec.flush(complete=True, settled=settled, window_change=change, rao_real=rao.real, rao_imag=rao.imag, **cost)
+    return RegularResult(omega, amplitude, heading_deg, rao, settled, change, float(h["t"][-1]), run.wall_time, h,
+                         cost)
 
 
 def frequency_domain(setup: Setup, omegas, heading_deg=90.0):
@@ -208,6 +224,13 @@ class IrregularResult:
     duration: float
     wall_time: float
     history: dict | None = None
+    cost: dict | None = None       # CoupledRun.timing_attrs()
+
+    def to_json(self):
+        return {"omega_rad_s": self.omega.tolist(), "rao_real": self.rao.real.tolist(),
+                "rao_imag": self.rao.imag.tolist(), "coherence": self.coherence.tolist(),
+                "spectrum_m2s": self.spectrum.tolist(), "duration_s": self.duration, **(self.cost or {}),
+                "wall_time_s": self.wall_time}
 
 
 def cross_spectral_rao(t, eta, x, *, segment=None, overlap=0.5, window="hann"):
@@ -259,5 +282,6 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, gamma=3.3, heading_deg=90.0, dur
         keep = h["t"] >= start
         seg = segment or min(1024.0, 0.25 * (duration - start))
         w, rao, coh, see = cross_spectral_rao(h["t"][keep], h["eta"][keep], h["x"][keep], segment=seg)
-    rec.flush(complete=True, wall_time_s=run.wall_time)
-    return IrregularResult(w, rao, coh, see, duration, run.wall_time, h)
+    cost = run.timing_attrs()
+    rec.flush(complete=True, **cost)
+    return IrregularResult(w, rao, coh, see, duration, run.wall_time, h, cost)

@@ -93,6 +93,10 @@ class CoupledRun:
         self.recorder = recorder or RunRecorder(tank_names=[t.geometry.spec.name for t in self.tanks], probe_names=names)
         self._record()
         self.wall_time = 0.0
+        self.cpu_time = 0.0          # this process's CPU seconds in run(): immune to a paused or shared machine
+        # where run()'s wall time goes: the tanks' advance, the ship (wave force, Cummins steps with the
+        # radiation memory), the recorder; the rest of run() is the loop itself
+        self.timing = {"tanks_s": 0.0, "ship_s": 0.0, "record_s": 0.0}
 
     def _probe_values(self):
         return [v for tank in self.tanks for v in tank.probes().values()]
@@ -103,27 +107,45 @@ class CoupledRun:
         self.recorder.add(s.t, s.x, eta, self._loads[-1], self._probe_values())
 
     def step(self):
-        integ = self.integrator
+        integ, clock, timing = self.integrator, time.perf_counter, self.timing
+        c0 = clock()
         s0 = integ.state
         t1 = s0.t + self.dt
         f_wave = self.wave.force(t1) if self.wave is not None else np.zeros(6)
         if not self.tanks:
             integ.commit(integ.step(f_wave))
+            c1 = c2 = clock()
         else:
             guess = (2.0 * self._loads[-1] - self._loads[-2]).sum(axis=0)
             trial = integ.step(f_wave + guess)
+            c1 = clock()
             loads = np.array([tank.advance(self.dt, s0, trial) for tank in self.tanks])
+            c2 = clock()
             integ.commit(integ.step(f_wave + loads.sum(axis=0)))
             self._loads = [self._loads[-1], loads]
         x = integ.state.x
         if not np.all(np.isfinite(x)):
             raise FloatingPointError(f"ship motion is not finite at t = {t1:.4g} s; the coupling step "
                                      f"{self.dt} s may be too large for the tanks")
+        c3 = clock()
         self._record()
+        timing["tanks_s"] += c2 - c1
+        timing["ship_s"] += (c1 - c0) + (c3 - c2)
+        timing["record_s"] += clock() - c3
+
+    def timing_attrs(self):
+        """The run's cost for its record: wall and CPU seconds, where the wall time went, and the VOF
+        tanks' sub-steps (the tanks' cost is their sub-steps times the cost of one)."""
+        d = {"wall_time_s": self.wall_time, "cpu_time_s": self.cpu_time}
+        d.update({f"time_{k}": v for k, v in self.timing.items()})
+        sub = [t.tank.steps for t in self.tanks if getattr(t, "kind", "") == "vof"]
+        if sub:
+            d["vof_substeps"] = int(sum(sub))
+        return d
 
     def run(self, duration, progress=None):
         n = int(math.ceil(round((duration - self.integrator.state.t) / self.dt, 9)))
-        t0 = time.perf_counter()
+        t0, p0 = time.perf_counter(), time.process_time()
         try:
             for k in range(n):
                 self.step()
@@ -131,5 +153,6 @@ class CoupledRun:
                     progress(1)
         finally:
             self.wall_time += time.perf_counter() - t0
-            self.recorder.flush(complete=False, wall_time_s=self.wall_time)
+            self.cpu_time += time.process_time() - p0
+            self.recorder.flush(complete=False, **self.timing_attrs())
         return self.recorder.arrays()

@@ -1,5 +1,6 @@
-"""Sweeps: sets of independent regular-wave runs (frequencies x fillings x amplitudes x headings x
-tank models), one result file per run, run serially, on local processes, or on a Dask cluster.
+"""Sweeps: sets of independent runs (regular waves: frequencies x fillings x amplitudes x headings x
+tank models; or one-run RAOs from periodic white-noise seas), one result file per run, run
+serially, on local processes, or on a Dask cluster.
 
 A run's result is DIR/runs/<key>.json (RAO and run facts) next to <key>.h5 (time histories),
 the JSON written last and atomically: a run whose JSON exists is done, and a rerun of the sweep
@@ -9,6 +10,7 @@ runs that were in flight.
 from __future__ import annotations
 
 import json
+import math
 import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
@@ -50,6 +52,42 @@ class RunSpec:
         return (self.model, self.fill, self.damping_ratio, self.gamma, self.vof_cells)
 
 
+@dataclass(frozen=True)
+class MultisineSpec:
+    """A one-run RAO: a periodic white-noise sea (random-phase multisine on the harmonics of
+    `period` inside `band`, significant height hs) run for `duration` and analysed over its last
+    whole periods (hybrid.rao.run_irregular). The coupling step is the largest that divides the
+    period and is no larger than the case's max_dt."""
+    hs: float                        # m
+    period: float                    # s: the RAO's frequency spacing is 2 pi / period
+    band: tuple                      # rad/s
+    duration: float                  # s
+    model: str = "linear"
+    fill: float | None = None
+    heading_deg: float = 90.0
+    seed: int = 1
+    damping_ratio: float | None = None
+    gamma: float | None = None
+    vof_cells: tuple | None = None
+
+    @property
+    def key(self):
+        parts = [self.model]
+        if self.fill is not None:
+            parts.append(f"fill{100 * self.fill:.0f}")
+        parts.append(f"h{self.heading_deg:.0f}")
+        if self.damping_ratio is not None:
+            parts.append(f"z{self.damping_ratio:g}")
+        if self.gamma is not None:
+            parts.append(f"g{self.gamma:g}")
+        if self.vof_cells is not None:
+            parts.append(f"c{self.vof_cells[0]}x{self.vof_cells[1]}")
+        parts.append(f"ms-hs{self.hs:g}-p{self.period:.2f}-b{self.band[0]:g}-{self.band[1]:g}-s{self.seed}-d{self.duration:g}")
+        return "_".join(parts)
+
+    setup_key = RunSpec.setup_key
+
+
 _setups = {}
 
 
@@ -63,9 +101,17 @@ def run_one(case_path, spec: RunSpec, run_dir):
     if ck not in _setups:
         _setups[ck] = Setup.build(load_case(case_path), fill=spec.fill, model=spec.model,
                                   damping_ratio=spec.damping_ratio, gamma=spec.gamma, vof_cells=spec.vof_cells)
-    res = run_regular(_setups[ck], spec.omega, amplitude=spec.amplitude, heading_deg=spec.heading_deg,
-                      path=run_dir / f"{spec.key}.h5", plane=plane_for_heading(spec.heading_deg),
-                      max_duration=spec.max_duration)
+    setup, path, plane = _setups[ck], run_dir / f"{spec.key}.h5", plane_for_heading(spec.heading_deg)
+    if isinstance(spec, MultisineSpec):
+        from .rao import run_irregular
+
+        dt = spec.period / math.ceil(spec.period / setup.case.simulation.max_dt - 1e-9)
+        res = run_irregular(setup, hs=spec.hs, spectrum="white", band=tuple(spec.band), period=spec.period,
+                            duration=spec.duration, seed=spec.seed, heading_deg=spec.heading_deg, dt=dt,
+                            path=path, plane=plane)
+    else:
+        res = run_regular(setup, spec.omega, amplitude=spec.amplitude, heading_deg=spec.heading_deg, path=path,
+                          plane=plane, max_duration=spec.max_duration)
     d = res.to_json()
     d["spec"] = asdict(spec)
     tmp = run_dir / f".{spec.key}.json.tmp"

@@ -97,3 +97,24 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     for w, a in td.items():
         assert abs(a - fd[round(w, 5)]) < 0.02 * peak, (w, a, fd[round(w, 5)])
     assert (tmp_path / "peaks.csv").read_text().startswith("seas,dof,fill,way,kind")
+
+
+def test_rao_multisine_one_run_matches_frequency_domain(coarse_fpso, tmp_path, capsys):
+    """`hybrid rao --domain multisine`: one run on the --omega grid's harmonics (0.4 ... 1.0 rad/s,
+    0.05 apart: period 125.7 s), linear tanks at 18 %: the roll column of rao.csv within 3 % of the
+    frequency domain's peak where the coherence column exceeds 0.9; a bad --hs is one clear error."""
+    case, _ = coarse_fpso
+    fd_dir, ms_dir = tmp_path / "fd", tmp_path / "ms"
+    common = [str(case.path), "--fill", "0.18", "--tank", "linear", "--omega", "0.4:1.0:13"]
+    assert main(["rao", *common, "--domain", "freq", "--out", str(fd_dir), "--quiet"]) == 0
+    assert main(["rao", *common, "--domain", "multisine", "--out", str(ms_dir)]) == 0
+    assert "13 harmonics 0.05 rad/s apart (period 125.7 s)" in capsys.readouterr().out
+    header, fd = read_csv(fd_dir / "rao.csv")
+    h2, ms = read_csv(ms_dir / "rao.csv")
+    k, c = header.index("roll_deg_per_m"), h2.index("roll_coherence")
+    np.testing.assert_allclose(ms[:, 0], fd[:, 0], atol=1e-9)
+    good = ms[:, c] > 0.9
+    assert good.sum() >= 10
+    assert np.abs(ms[good, k] - fd[good, k]).max() < 0.03 * fd[:, k].max()
+    assert main(["rao", *common, "--domain", "multisine", "--hs", "-1", "--quiet"]) == 2
+    assert "--hs -1.0: the significant wave height must be positive" in capsys.readouterr().err

@@ -157,6 +157,14 @@ def test_vof_tanks_stable_and_close_to_linear_at_small_amplitude(coarse_fpso, fi
             h = run.run(max(30 * roll_period, 30 * T))
             assert np.all(np.isfinite(h["x"]))
             result[model] = abs(window_fits(h["t"], h["x"], w, 5)[0][3])
+            # the run's cost record: its parts are measured inside its wall time, the sub-steps are the tanks'
+            cost = run.timing_attrs()
+            parts = cost["time_tanks_s"] + cost["time_ship_s"] + cost["time_record_s"]
+            assert 0.0 < parts <= cost["wall_time_s"]
+            if model == "vof":
+                assert cost["vof_substeps"] == sum(tk.tank.steps for tk in run.tanks) >= len(h["t"]) - 1
+            else:
+                assert "vof_substeps" not in cost
         assert abs(result["vof"] / result["linear"] - 1.0) < 0.10, (fill, w, result)
 
 

@@ -71,3 +71,34 @@ def _close_after(client, cluster, runs, n):
         time.sleep(0.05)
     client.close()
     cluster.close()
+
+
+def test_multisine_run_in_a_sweep_gives_the_frequency_domain_rao(coarse_fpso, tmp_path):
+    """A one-run RAO as a sweep entry: a periodic white-noise sea on the harmonics of 2 pi / 0.05 s
+    (0.30 ... 1.15 rad/s, Hs 2 m), linear tanks at 37 %, 200 s + two periods: the roll and sway RAOs
+    within 5 % of the frequency domain's peak at every harmonic whose coherence exceeds 0.9 (most of
+    them; measured 3.0 % for sway, 0.2 % for roll), on a coupling step that divides the period; a
+    rerun reads the result back."""
+    from hybrid.rao import Setup, frequency_domain
+    from hybrid.sweep import MultisineSpec
+
+    case, db = coarse_fpso
+    period = 2 * np.pi / 0.05
+    spec = MultisineSpec(2.0, period, (0.29, 1.17), 200.0 + 2 * period, "linear", 0.37)
+    assert spec.key.startswith("linear_fill37_h90_ms-hs2-p125.66") and spec.key != specs([0.5])[0].key
+    out = tmp_path / "ms"
+    (r,) = run_sweep(case.path, [spec], out, progress=False)
+    w = np.asarray(r["omega_rad_s"])
+    rao = np.asarray(r["rao_real"]) + 1j * np.asarray(r["rao_imag"])
+    coh = np.asarray(r["coherence"])
+    sel = (w > 0.29) & (w < 1.17)
+    assert np.allclose(w[sel], 0.05 * np.arange(6, 24))        # the harmonics, no leakage bins between
+    fd = frequency_domain(Setup.build(case, fill=0.37, model="linear", db=db), w[sel])
+    for i in (1, 3):
+        good = coh[sel, i] > 0.9
+        assert good.sum() >= 0.8 * good.size
+        err = np.abs(rao[sel, i] - fd[:, i])[good].max() / np.abs(fd[:, i]).max()
+        assert err < 0.05, (i, err)
+    stamp = (out / "runs" / f"{spec.key}.json").stat().st_mtime_ns
+    assert run_sweep(case.path, [spec], out, progress=False)[0]["rao_real"] == r["rao_real"]
+    assert (out / "runs" / f"{spec.key}.json").stat().st_mtime_ns == stamp
