@@ -3,6 +3,7 @@ production grid, 3 fillings x 30 frequencies, on --jobs processes, and where its
 
     python benchmarks/flagship_sweep.py [--jobs 2] [--cells 190 130] [--out results/flagship]
                                         [--limit N] [--part K/N] [--report] [--multisine]
+                                        [--plot PNG]
 
 One result file per run under OUT/runs (hybrid.sweep): a rerun reads finished runs back, so the
 sweep can be stopped and resumed across sessions. The runs are ordered so that any first part of
@@ -16,7 +17,9 @@ on several sharing OUT) split the sweep between them. --report: only the figures
 disk, nothing run. --multisine: instead of the 90 regular runs, one run per filling in a periodic
 white-noise sea whose harmonics are the sweep's 30 frequencies (Hs 4 m: 0.26 m a component, 1 m
 rms), its RAO the cross-spectral estimate over its last two periods, reported next to the
-regular runs' with its coherence.
+regular runs' with its coherence. --plot PNG: a figure per filling of what is on disk (regular
+runs as points, open where not settled; the multisine curve; the frequency domain with frozen
+liquid and with the linear tanks), nothing run.
 """
 from __future__ import annotations
 
@@ -81,6 +84,43 @@ def report_multisine(ms_specs, specs, run_dir, jobs):
               f"{max(sum(cpus) / jobs, max(cpus)) / 60:.1f} min")
 
 
+def plot(png, case_path, ms_specs, specs, run_dir, cells):
+    from hybrid.case import load_case
+    from hybrid.plots import plt
+    from hybrid.rao import Setup, frequency_domain
+
+    case = load_case(case_path)
+    fine = np.linspace(0.28, 1.19, 183)
+    fig, axes = plt.subplots(1, len(FILLS), figsize=(4.4 * len(FILLS), 3.9), sharey=True)
+    for ax, fill in zip(axes, FILLS):
+        for model, label, style in (("rigid", "FD frozen", "0.6"), ("linear", "FD linear (zeta 0.05)", "k")):
+            rao = frequency_domain(Setup.build(case, fill=fill, model=model), fine)
+            ax.plot(fine, np.degrees(abs(rao[:, 3])), color=style, lw=0.9, label=label)
+        ms = next(m for m in ms_specs if m.fill == fill)
+        r = done(run_dir, ms)
+        if r is not None:
+            w, rao, _ = ms.curve(r)
+            ax.plot(w, np.degrees(abs(rao[:, 3])), "C1.-", ms=4, lw=1.2, label=f"TD VOF multisine, Hs {ms.hs:g} m")
+        pts = [(s.omega, done(run_dir, s)) for s in specs if s.fill == fill]
+        pts = sorted((w, r) for w, r in pts if r is not None)
+        for settled, face in ((True, "C0"), (False, "none")):
+            sel = [(w, r) for w, r in pts if bool(r["settled"]) == settled]
+            if sel:
+                ax.plot([w for w, _ in sel], [np.degrees(abs(complex(r["rao_real"][3], r["rao_imag"][3]))) for _, r in sel],
+                        "o", mfc=face, mec="C0", ms=5,
+                        label="TD VOF, 1 m regular" + ("" if settled else ", not settled in 800 s"))
+        ax.set_title(f"filling {100 * fill:.0f} %: {len(pts)} of {len(OMEGAS)} regular runs", fontsize=10)
+        ax.set_xlabel("omega (rad/s)")
+        ax.grid(alpha=0.3)
+        ax.set_ylim(bottom=0)
+    axes[0].set_ylabel("roll RAO (deg/m), beam seas")
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f"FPSO, VOF sections {cells[0]} x {cells[1]} (benchmarks/flagship_sweep.py)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    print(png)
+
+
 def _cost(r):
     """A run's cost from its record: CPU seconds (wall where the record predates them) and the parts."""
     cpu = r.get("cpu_time_s", r["wall_time_s"])
@@ -98,7 +138,8 @@ def report(specs, run_dir, jobs):
         cpu, parts, sub = _cost(r)
         wall = r["wall_time_s"]
         share = (lambda k: f"{100 * parts[k] / wall:7.1f}" if parts[k] is not None else f"{'-':>7s}")
-        per_sub = f"{1e3 * parts['tanks'] / sub:7.2f}" if sub else f"{'-':>7s}"
+        # the tanks' share of the wall time, applied to the CPU time: a sub-step's cost on its own core
+        per_sub = f"{1e3 * cpu * parts['tanks'] / wall / sub:7.2f}" if sub else f"{'-':>7s}"
         print(f"{100 * s.fill:4.0f}% {s.omega:6.3f} {r['duration_s']:13.0f} {wall:9.1f} {cpu:8.1f} "
               f"{cpu / r['duration_s']:8.3f} {sub or '-':>9} {per_sub} {share('tanks')} {share('ship')} "
               f"{str(r['settled']):>8s} {roll:12.3f}")
@@ -116,8 +157,9 @@ def report(specs, run_dir, jobs):
         parts = {k: sum(r[f"time_{k}_s"] for r in timed) for k in ("tanks", "ship", "record")}
         sub = sum(r.get("vof_substeps", 0) for r in timed)
         rest = wall - sum(parts.values())
+        tank_cpu = sum(r["cpu_time_s"] * r["time_tanks_s"] / r["wall_time_s"] for r in timed)
         print(f"where the wall time of the {len(timed)} timed runs went ({wall:.0f} s): VOF tanks "
-              f"{100 * parts['tanks'] / wall:.1f} % ({sub:,} sub-steps, {1e3 * parts['tanks'] / sub:.2f} ms each), "
+              f"{100 * parts['tanks'] / wall:.1f} % ({sub:,} sub-steps, {1e3 * tank_cpu / sub:.2f} ms of CPU each), "
               f"ship (wave force, Cummins steps, radiation memory) {100 * parts['ship'] / wall:.1f} %, "
               f"recording {100 * parts['record'] / wall:.1f} %, loop {100 * rest / wall:.1f} %")
     by_fill = {}
@@ -144,6 +186,7 @@ def main():
     p.add_argument("--part", default="0/1", help="K/N: run only the runs K, K + N, K + 2N, ... (0-based)")
     p.add_argument("--report", action="store_true", help="only report the runs on disk")
     p.add_argument("--multisine", action="store_true", help="one periodic white-noise run per filling instead")
+    p.add_argument("--plot", help="write this PNG of the runs on disk, nothing run")
     a = p.parse_args()
     if a.jobs < 1:
         raise SystemExit("--jobs must be at least 1")
@@ -155,6 +198,8 @@ def main():
     specs = specs_in_order(a.cells)
     ms_specs = multisine_specs(a.cells)
     run_dir = Path(a.out) / "runs"
+    if a.plot:
+        return plot(a.plot, a.case, ms_specs, specs, run_dir, a.cells)
     if not a.report:
         todo = [s for s in (ms_specs if a.multisine else specs)[part::parts] if done(run_dir, s) is None]
         if a.limit is not None:

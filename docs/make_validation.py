@@ -173,7 +173,7 @@ def main():
     sys.path.insert(0, str(ROOT))
     from hybrid.bem import bem_database
     from hybrid.case import load_case
-    from hybrid.compare import compare
+    from hybrid.compare import WAYS, compare
 
     FIG.mkdir(parents=True, exist_ok=True)
     case = load_case(ROOT / "cases" / "fpso.toml")
@@ -190,7 +190,7 @@ def main():
     peak_lines = ["| seas | fill | way | peaks (rad/s: deg/m) | troughs (rad/s: deg/m) |", "|---|---:|---|---|---|"]
     for seas in ("beam", "head"):
         for fill in case.fillings:
-            for way in ("FD frozen", "FD linear", "TD linear", "TD VOF"):
+            for way in WAYS:
                 sel = [r for r in table if r[0] == seas and r[2] == fill and r[3] == way and r[6] > 1e-3]
                 pk = "; ".join(f"{r[5]:.3f}: {r[6]:.3f}" for r in sel if r[4] == "peak") or "-"
                 tr = "; ".join(f"{r[5]:.3f}: {r[6]:.3f}" for r in sel if r[4] == "trough") or "-"

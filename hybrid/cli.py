@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from pathlib import Path
 
@@ -197,22 +196,15 @@ def _multisine_rao(args, case, setup, omegas, out):
     if args.periods < 1:
         raise CaseError(f"--periods {args.periods}: give at least one period to analyse")
     dw = float(omegas[1] - omegas[0])
-    period = 2 * math.pi / dw
-    band = (float(omegas[0]) - 0.25 * dw, float(omegas[-1]) + 0.25 * dw)
-    db = setup.ship.database
-    band = (max(band[0], float(db.omega[0])), min(band[1], float(db.omega[-1])))
-    spec = MultisineSpec(args.hs or 4.0, period, band, 200.0 + args.periods * period, setup.model, setup.fill,
-                         args.heading, damping_ratio=args.tank_damping, gamma=args.gamma)
+    spec = MultisineSpec.on_grid(dw, float(omegas[0]), float(omegas[-1]), setup.ship.database.omega,
+                                 hs=args.hs or 4.0, periods=args.periods, model=setup.model, fill=setup.fill,
+                                 heading_deg=args.heading, damping_ratio=args.tank_damping, gamma=args.gamma)
     if not args.quiet:
-        n = int(math.floor(band[1] / dw) - math.ceil(band[0] / dw) + 1)
-        print(f"multisine: {n} harmonics {dw:.4g} rad/s apart (period {period:.1f} s), Hs {spec.hs:g} m, "
-              f"{spec.duration:.0f} s simulated")
+        print(f"multisine: {spec.harmonics().size} harmonics {dw:.4g} rad/s apart (period {spec.period:.1f} s), "
+              f"Hs {spec.hs:g} m, {spec.duration:.0f} s simulated")
     (r,) = run_sweep(case.path, [spec], out, jobs=1, scheduler=args.scheduler, progress=not args.quiet,
                      desc="RAO (multisine)")
-    w = np.asarray(r["omega_rad_s"])
-    keep = (w >= band[0]) & (w <= band[1])
-    rao = (np.asarray(r["rao_real"]) + 1j * np.asarray(r["rao_imag"]))[keep]
-    return w[keep], rao, np.asarray(r["coherence"])[keep]
+    return spec.curve(r)
 
 
 def cmd_tanks(args):
@@ -409,7 +401,8 @@ def build_parser():
                                        "(pip install dask[distributed])")
     tank_options(a)
     a.set_defaults(func=cmd_rao)
-    c = sub.add_parser("compare", help="RAOs per filling four ways: FD frozen, FD linear, TD linear, TD VOF")
+    c = sub.add_parser("compare", help="RAOs per filling four ways: FD frozen, FD linear, TD linear, "
+                                        "TD VOF; and TD VOF from one multisine run")
     c.add_argument("case")
     c.add_argument("--fill", type=float, action="append", help="filling (repeatable; default the case's)")
     c.add_argument("--quick", action="store_true", help="coarse VOF grids and about 12 frequencies")

@@ -1,11 +1,15 @@
-"""`hybrid compare`: the RAO of each filling four ways (seed 002 sections III.D-E).
+"""`hybrid compare`: the RAO of each filling four ways (seed 002 sections III.D-E), and a fifth.
 
 Roll in beam seas and pitch in head seas, each as
   FD frozen   frequency domain, the liquid frozen (rigid);
   FD linear   frequency domain with the linear tanks' 6x6 matrices;
   TD linear   time domain (one regular-wave run per frequency) with the linear modal tanks;
-  TD VOF      time domain with vof2d sections (transverse for beam, longitudinal for head seas).
-Writes per filling and heading a figure with the four curves and the tanks' natural frequencies,
+  TD VOF      time domain with vof2d sections (transverse for beam, longitudinal for head seas);
+  TD VOF multisine   the VOF sections in one run of a periodic white-noise sea (Hs 4 m) whose
+              harmonics are a fine frequency grid: the whole curve from one run (averaged over
+              a few random-phase runs), the response to all frequencies at once rather than to
+              one regular wave.
+Writes per filling and heading a figure with the curves and the tanks' natural frequencies,
 one CSV of every curve, and a table of peaks and troughs (CSV and printed).
 """
 from __future__ import annotations
@@ -17,19 +21,23 @@ import numpy as np
 
 from .plots import plot_raos
 from .rao import Setup, frequency_domain, peaks_and_troughs, plane_for_heading
-from .sweep import RunSpec, run_sweep
+from .sweep import MultisineSpec, RunSpec, run_sweep
 from .tanks import build_tanks
 
-WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF")
+WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF", "TD VOF multisine")
 # "vof_beam" / "vof_head": the VOF runs' frequencies where they differ from the linear ones';
 # "vof_max_duration": their longest run (s): an undamped VOF tank near a coupled resonance does
-# not settle to 1 % (reported), and it is where the time goes
+# not settle to 1 % (reported), and it is where the time goes;
+# "multisine": (spacing, lowest, highest) rad/s of the one-run VOF curve's harmonics per seas;
+# "multisine_seeds": how many random-phase realisations its curve averages (at 18 % one
+# realisation's roll below 0.6 rad/s scatters by up to 25 % of the peak between seeds, 48 x 34)
 QUICK = {"beam": np.round(np.linspace(0.30, 1.00, 11), 4), "head": np.round(np.linspace(0.30, 0.80, 6), 4),
          "vof_beam": (0.37, 0.44, 0.51, 0.58, 0.72, 0.86), "vof_head": (0.4, 0.6), "cells": (24, 17),
-         "vof_max_duration": 500.0}
+         "vof_max_duration": 500.0, "multisine": {"beam": (0.03, 0.30, 1.02), "head": (0.03, 0.30, 0.81)}}
 FULL = {"beam": np.round(np.linspace(0.30, 1.20, 31), 4), "head": np.round(np.linspace(0.30, 1.00, 15), 4),
         "vof_beam": np.round(np.linspace(0.30, 1.00, 11), 4), "vof_head": (0.35, 0.45, 0.6, 0.75),
-        "cells": None, "vof_max_duration": 800.0}
+        "cells": None, "vof_max_duration": 800.0,
+        "multisine": {"beam": (0.025, 0.30, 1.20), "head": (0.025, 0.30, 1.00)}, "multisine_seeds": 3}
 HEADINGS = (("beam", 90.0, 3, "roll"), ("head", 180.0, 4, "pitch"))
 
 
@@ -49,18 +57,32 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
         if name not in headings:
             continue
         for fill in fills:
+            frozen = Setup.build(case, fill=fill, model="rigid")
+            linear = Setup.build(case, fill=fill, model="linear")
             specs += [RunSpec(float(w), "linear", fill, heading, amplitude) for w in grid[name]]
             specs += [RunSpec(float(w), "vof", fill, heading, amplitude, vof_cells=tuple(cells),
                               max_duration=grid.get("vof_max_duration"))
                       for w in grid.get(f"vof_{name}", grid[name])]
-            frozen = Setup.build(case, fill=fill, model="rigid")
-            linear = Setup.build(case, fill=fill, model="linear")
+            if name in grid.get("multisine", {}):
+                specs += [MultisineSpec.on_grid(*grid["multisine"][name], linear.ship.database.omega, model="vof",
+                                                fill=fill, heading_deg=heading, vof_cells=tuple(cells), seed=seed)
+                          for seed in range(1, grid.get("multisine_seeds", 1) + 1)]
             curves[(name, fill, "FD frozen")] = (fine, frequency_domain(frozen, fine, heading))
             curves[(name, fill, "FD linear")] = (fine, frequency_domain(linear, fine, heading))
     results = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
                         desc="compare (time domain)")
+    multisine_count = {}
     for spec, r in zip(specs, results):
         name = "beam" if spec.heading_deg == 90.0 else "head"
+        if isinstance(spec, MultisineSpec):
+            # over the random-phase realisations, the mean RAO: the best linear approximation, whose
+            # nonlinear distortion (it falls on the excited harmonics) averages out
+            w, rao, _ = spec.curve(r)
+            key = (name, spec.fill, "TD VOF multisine")
+            n = multisine_count.get(key, 0)
+            curves[key] = (w, (curves[key][1] * n + rao) / (n + 1) if n else rao)
+            multisine_count[key] = n + 1
+            continue
         way = "TD linear" if spec.model == "linear" else "TD VOF"
         w, rows = curves.setdefault((name, spec.fill, way), ([], []))
         w.append(spec.omega)

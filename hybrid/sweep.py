@@ -16,6 +16,24 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+import numpy as np
+
+
+def _key_parts(spec, after_heading=()):
+    """What a run's file name says of its ship and tanks (the same words for every kind of run)."""
+    parts = [spec.model]
+    if spec.fill is not None:
+        parts.append(f"fill{100 * spec.fill:.0f}")
+    parts.append(f"h{spec.heading_deg:.0f}")
+    parts += after_heading
+    if spec.damping_ratio is not None:
+        parts.append(f"z{spec.damping_ratio:g}")
+    if spec.gamma is not None:
+        parts.append(f"g{spec.gamma:g}")
+    if spec.vof_cells is not None:
+        parts.append(f"c{spec.vof_cells[0]}x{spec.vof_cells[1]}")
+    return parts
+
 
 @dataclass(frozen=True)
 class RunSpec:
@@ -31,18 +49,7 @@ class RunSpec:
 
     @property
     def key(self):
-        parts = [self.model]
-        if self.fill is not None:
-            parts.append(f"fill{100 * self.fill:.0f}")
-        parts.append(f"h{self.heading_deg:.0f}")
-        if self.amplitude is not None:
-            parts.append(f"a{self.amplitude:g}")
-        if self.damping_ratio is not None:
-            parts.append(f"z{self.damping_ratio:g}")
-        if self.gamma is not None:
-            parts.append(f"g{self.gamma:g}")
-        if self.vof_cells is not None:
-            parts.append(f"c{self.vof_cells[0]}x{self.vof_cells[1]}")
+        parts = _key_parts(self, [f"a{self.amplitude:g}"] if self.amplitude is not None else [])
         if self.max_duration is not None:
             parts.append(f"t{self.max_duration:g}")
         parts.append(f"w{self.omega:.4f}")
@@ -72,20 +79,30 @@ class MultisineSpec:
 
     @property
     def key(self):
-        parts = [self.model]
-        if self.fill is not None:
-            parts.append(f"fill{100 * self.fill:.0f}")
-        parts.append(f"h{self.heading_deg:.0f}")
-        if self.damping_ratio is not None:
-            parts.append(f"z{self.damping_ratio:g}")
-        if self.gamma is not None:
-            parts.append(f"g{self.gamma:g}")
-        if self.vof_cells is not None:
-            parts.append(f"c{self.vof_cells[0]}x{self.vof_cells[1]}")
+        parts = _key_parts(self)
         parts.append(f"ms-hs{self.hs:g}-p{self.period:.2f}-b{self.band[0]:g}-{self.band[1]:g}-s{self.seed}-d{self.duration:g}")
         return "_".join(parts)
 
     setup_key = RunSpec.setup_key
+
+    @classmethod
+    def on_grid(cls, spacing, lo, hi, db_omega, *, hs=4.0, periods=2, **kw):
+        """The multisine whose harmonics are the multiples of `spacing` (rad/s) in [lo, hi], its band
+        kept inside the database's frequencies, analysed over `periods` periods after 200 s."""
+        period = 2 * math.pi / spacing
+        band = (max(lo - 0.25 * spacing, float(db_omega[0])), min(hi + 0.25 * spacing, float(db_omega[-1])))
+        return cls(hs, period, band, 200.0 + periods * period, **kw)
+
+    def harmonics(self):
+        dw = 2 * math.pi / self.period
+        return dw * np.arange(math.ceil(self.band[0] / dw), math.floor(self.band[1] / dw) + 1)
+
+    def curve(self, result):
+        """(omega, RAO (n, 6), coherence (n, 6)) of a finished run at its harmonics."""
+        w = np.asarray(result["omega_rad_s"])
+        keep = (w >= self.band[0]) & (w <= self.band[1])
+        rao = np.asarray(result["rao_real"]) + 1j * np.asarray(result["rao_imag"])
+        return w[keep], rao[keep], np.asarray(result["coherence"])[keep]
 
 
 _setups = {}

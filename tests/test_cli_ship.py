@@ -78,19 +78,28 @@ def test_bad_input_gives_one_clear_error(coarse_fpso, argv, message, capsys):
 
 
 def test_compare_four_ways(coarse_fpso, tmp_path):
-    """The four curves per filling and seas, the CSV of all of them and the peak table; the
-    time-domain linear points lie on the frequency-domain linear curve."""
+    """The four curves per filling and seas (and in beam seas the fifth, one multisine VOF run on
+    0.40 ... 0.80 rad/s), the CSV of all of them and the peak table; the time-domain linear points
+    lie on the frequency-domain linear curve, the multisine VOF curve on the regular VOF points."""
     from hybrid.compare import compare
 
     case, _ = coarse_fpso
-    grid = {"beam": [0.45, 0.6], "head": [0.5], "cells": (24, 17)}
+    grid = {"beam": [0.45, 0.6], "head": [0.5], "cells": (24, 17), "multisine": {"beam": (0.05, 0.40, 0.80)}}
     pngs, table = compare(case, fills=[0.56], out=tmp_path, jobs=2, grid=grid, progress=False)
     assert sorted(p.split("/")[-1] for p in pngs) == ["pitch_head_fill56.png", "roll_beam_fill56.png"]
     lines = (tmp_path / "curves.csv").read_text().splitlines()
     assert lines[0] == "seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg"
     rows = [ln.split(",") for ln in lines[1:]]
     ways = {(r[0], r[2]) for r in rows}
-    assert ways == {(s, w) for s in ("beam", "head") for w in ("FD frozen", "FD linear", "TD linear", "TD VOF")}
+    assert ways == {(s, w) for s in ("beam", "head") for w in ("FD frozen", "FD linear", "TD linear", "TD VOF")} | {
+        ("beam", "TD VOF multisine")}
+    ms = {round(float(r[3]), 5): float(r[4]) for r in rows if r[2] == "TD VOF multisine"}
+    assert sorted(ms) == [round(0.05 * k, 5) for k in range(8, 17)]
+    vof = {float(r[3]): float(r[4]) for r in rows if r[0] == "beam" and r[2] == "TD VOF"}
+    # at 56 % the sloshing answers nearly linearly: one run of all frequencies and the regular runs
+    # agree (measured 0.2 % and 0.2 % of the peak at 0.45 and 0.6 rad/s)
+    for w, a in vof.items():
+        assert abs(ms[round(w, 5)] - a) < 0.03 * max(ms.values()), (w, ms[round(w, 5)], a)
     fd = {float(r[3]): float(r[4]) for r in rows if r[0] == "beam" and r[2] == "FD linear"}
     td = {float(r[3]): float(r[4]) for r in rows if r[0] == "beam" and r[2] == "TD linear"}
     peak = max(fd.values())
