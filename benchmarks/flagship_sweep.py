@@ -52,6 +52,11 @@ def specs_in_order(cells):
     return out
 
 
+def _roll_deg(r):
+    """A regular run's roll RAO amplitude, deg/m, from its record."""
+    return np.degrees(abs(complex(r["rao_real"][3], r["rao_imag"][3])))
+
+
 def multisine_specs(cells):
     return [MultisineSpec(MS_HS, float(MS_PERIOD), MS_BAND, float(MS_DURATION), "vof", fill, vof_cells=tuple(cells))
             for fill in FILLS]
@@ -77,7 +82,7 @@ def report_multisine(ms_specs, specs, run_dir, jobs):
         for om in OMEGAS:
             k = int(np.argmin(abs(w - om)))
             reg = regular.get((ms.fill, float(om)))
-            reg_s = f"{np.degrees(abs(complex(reg['rao_real'][3], reg['rao_imag'][3]))):19.3f}" if reg else f"{'-':>19s}"
+            reg_s = f"{_roll_deg(reg):19.3f}" if reg else f"{'-':>19s}"
             print(f"{om:6.3f} {np.degrees(abs(h[k])):17.3f} {coh[k]:9.3f} {reg_s}")
     if cpus:
         print(f"\nmultisine: {len(cpus)} runs, {sum(cpus):.0f} s CPU; on {jobs} processes at least "
@@ -106,7 +111,7 @@ def plot(png, case_path, ms_specs, specs, run_dir, cells):
         for settled, face in ((True, "C0"), (False, "none")):
             sel = [(w, r) for w, r in pts if bool(r["settled"]) == settled]
             if sel:
-                ax.plot([w for w, _ in sel], [np.degrees(abs(complex(r["rao_real"][3], r["rao_imag"][3]))) for _, r in sel],
+                ax.plot([w for w, _ in sel], [_roll_deg(r) for _, r in sel],
                         "o", mfc=face, mec="C0", ms=5,
                         label="TD VOF, 1 m regular" + ("" if settled else ", not settled in 800 s"))
         ax.set_title(f"filling {100 * fill:.0f} %: {len(pts)} of {len(OMEGAS)} regular runs", fontsize=10)
@@ -134,7 +139,7 @@ def report(specs, run_dir, jobs):
     print(f"{'fill':>5s} {'omega':>6s} {'simulated (s)':>13s} {'wall (s)':>9s} {'cpu (s)':>8s} {'s/sim-s':>8s} "
           f"{'sub-steps':>9s} {'ms/sub':>7s} {'tanks %':>7s} {'ship %':>7s} {'settled':>8s} {'roll (deg/m)':>12s}")
     for s, r in sorted(fin, key=lambda x: (x[0].fill, x[0].omega)):
-        roll = np.degrees(abs(complex(r["rao_real"][3], r["rao_imag"][3])))
+        roll = _roll_deg(r)
         cpu, parts, sub = _cost(r)
         wall = r["wall_time_s"]
         share = (lambda k: f"{100 * parts[k] / wall:7.1f}" if parts[k] is not None else f"{'-':>7s}")

@@ -94,8 +94,9 @@ class MultisineSpec:
         return cls(hs, period, band, 200.0 + periods * period, **kw)
 
     def harmonics(self):
-        dw = 2 * math.pi / self.period
-        return dw * np.arange(math.ceil(self.band[0] / dw), math.floor(self.band[1] / dw) + 1)
+        from .waves import harmonics
+
+        return harmonics(self.period, self.band)
 
     def curve(self, result):
         """(omega, RAO (n, 6), coherence (n, 6)) of a finished run at its harmonics."""

@@ -46,6 +46,12 @@ class RegularWave:
         return ramp(t, self.ramp_time) * np.real(self._f * np.exp(1j * self.omega * t))
 
 
+def harmonics(period, band):
+    """The frequencies (rad/s) of a periodic sea: the multiples of 2 pi / period inside band."""
+    dw = 2 * math.pi / period
+    return dw * np.arange(math.ceil(band[0] / dw), math.floor(band[1] / dw) + 1)
+
+
 def jonswap(omega, hs, tp, gamma=3.3):
     """JONSWAP spectral density S(w) (m^2 s/rad) for significant height hs (m) and peak period tp (s),
     normalised so that 4 sqrt(m0) = hs over the whole frequency axis."""
@@ -90,7 +96,7 @@ class IrregularWave:
                              f"{db.omega[0]:.3g}-{db.omega[-1]:.3g} rad/s")
         if self.period:
             dw = 2 * np.pi / self.period
-            self.omegas = dw * np.arange(math.ceil(lo / dw), math.floor(hi / dw) + 1)
+            self.omegas = harmonics(self.period, (lo, hi))
             rng.uniform(size=self.omegas.size)            # keep the phase draw independent of the grid
         else:
             edges = np.linspace(lo, hi, self.components + 1)
