@@ -3,7 +3,7 @@ production grid, 3 fillings x 30 frequencies, on --jobs processes, and where its
 
     python benchmarks/flagship_sweep.py [--jobs 2] [--cells 190 130] [--out results/flagship]
                                         [--limit N] [--part K/N] [--report] [--multisine]
-                                        [--plot PNG]
+                                        [--plot PNG] [--start rest|periodic]
 
 One result file per run under OUT/runs (hybrid.sweep): a rerun reads finished runs back, so the
 sweep can be stopped and resumed across sessions. The runs are ordered so that any first part of
@@ -42,13 +42,14 @@ MS_HS = 4.0                                               # m
 MS_DURATION = 200.0 + 2 * MS_PERIOD                       # s: 200 s of start-up, two periods analysed
 
 
-def specs_in_order(cells):
-    """Every third frequency of every filling first, then the next third, then the last."""
+def specs_in_order(cells, start="rest"):
+    """Every third frequency of every filling first, then the next third, then the last. start:
+    of each run (rest, or periodic: on the frequency-domain solution)."""
     out = []
-    for start in range(3):
+    for first in range(3):
         for fill in FILLS:
-            out += [RunSpec(float(w), "vof", fill, 90.0, None, vof_cells=tuple(cells), max_duration=MAX_DURATION)
-                    for w in OMEGAS[start::3]]
+            out += [RunSpec(float(w), "vof", fill, 90.0, None, vof_cells=tuple(cells), max_duration=MAX_DURATION,
+                            start=start) for w in OMEGAS[first::3]]
     return out
 
 
@@ -181,6 +182,31 @@ def report(specs, run_dir, jobs):
               f"10-minute target)")
 
 
+def report_against(specs, run_dir, other_dir, other_start):
+    """The runs on disk against another sweep's (e.g. started from rest against on the frequency-domain
+    solution): simulated seconds and CPU of each, and the roll difference in % of the filling's peak,
+    over the runs that settled in both."""
+    other = specs_in_order(specs[0].vof_cells, other_start)
+    by_key = {(s.fill, s.omega): done(other_dir, s) for s in other}
+    print(f"\nagainst {other_dir.parent} (start {other_start}):")
+    for fill in FILLS:
+        pairs = [(s, done(run_dir, s), by_key.get((s.fill, s.omega))) for s in specs if s.fill == fill]
+        pairs = [(s, a, b) for s, a, b in pairs if a is not None and b is not None]
+        if not pairs:
+            continue
+        peak = max(_roll_deg(b) for _, _, b in pairs)
+        both = [(s, a, b) for s, a, b in pairs if a["settled"] and b["settled"]]
+        diffs = [abs(_roll_deg(a) - _roll_deg(b)) / peak for _, a, b in both]
+        worst = max(zip(diffs, [s.omega for s, _, _ in both]), default=(float("nan"), float("nan")))
+        sim = [sum(p[i]["duration_s"] for p in pairs) for i in (1, 2)]
+        cpu = [sum(_cost(p[i])[0] for p in pairs) for i in (1, 2)]
+        unset = [sum(not p[i]["settled"] for p in pairs) for i in (1, 2)]
+        print(f"{100 * fill:3.0f} %: {len(pairs)} runs; simulated {sim[0]:.0f} s against {sim[1]:.0f} s, CPU "
+              f"{cpu[0]:.0f} s against {cpu[1]:.0f} s, not settled {unset[0]} against {unset[1]}; roll where both "
+              f"settled ({len(both)}): largest difference {100 * worst[0]:.2f} % of the peak ({worst[1]:.2f} rad/s), "
+              f"mean {100 * np.mean(diffs) if diffs else float('nan'):.2f} %")
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--case", default=str(ROOT / "cases" / "fpso.toml"))
@@ -192,6 +218,10 @@ def main():
     p.add_argument("--report", action="store_true", help="only report the runs on disk")
     p.add_argument("--multisine", action="store_true", help="one periodic white-noise run per filling instead")
     p.add_argument("--plot", help="write this PNG of the runs on disk, nothing run")
+    p.add_argument("--start", choices=("rest", "periodic"), default="rest",
+                   help="regular runs from rest, or on the frequency-domain solution")
+    p.add_argument("--against", nargs=2, metavar=("OUT", "START"),
+                   help="also compare the runs with another sweep's folder and start (rest | periodic)")
     a = p.parse_args()
     if a.jobs < 1:
         raise SystemExit("--jobs must be at least 1")
@@ -200,7 +230,7 @@ def main():
         assert 0 <= part < parts
     except (ValueError, AssertionError):
         raise SystemExit(f"--part must be K/N with 0 <= K < N (got {a.part!r})")
-    specs = specs_in_order(a.cells)
+    specs = specs_in_order(a.cells, a.start)
     ms_specs = multisine_specs(a.cells)
     run_dir = Path(a.out) / "runs"
     if a.plot:
@@ -216,6 +246,8 @@ def main():
             print(e)
         print(f"this invocation: {len(todo)} runs in {time.perf_counter() - t0:.0f} s wall on {a.jobs} processes")
     report(specs, run_dir, a.jobs)
+    if a.against:
+        report_against(specs, run_dir, Path(a.against[0]) / "runs", a.against[1])
     report_multisine(ms_specs, specs, run_dir, a.jobs)
     meta = Path(a.out) / "sweep.json"
     meta.write_text(json.dumps({"cells": list(a.cells), "fills": FILLS, "omegas": OMEGAS.tolist(),

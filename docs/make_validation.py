@@ -192,8 +192,8 @@ def main():
         for fill in case.fillings:
             for way in WAYS:
                 sel = [r for r in table if r[0] == seas and r[2] == fill and r[3] == way and r[6] > 1e-3]
-                pk = "; ".join(f"{r[5]:.3f}: {r[6]:.3f}" for r in sel if r[4] == "peak") or "-"
-                tr = "; ".join(f"{r[5]:.3f}: {r[6]:.3f}" for r in sel if r[4] == "trough") or "-"
+                pk = "; ".join(f"{r[5]:.3f}: {r[6]:.3f}{'' if r[7] else '*'}" for r in sel if r[4] == "peak") or "-"
+                tr = "; ".join(f"{r[5]:.3f}: {r[6]:.3f}{'' if r[7] else '*'}" for r in sel if r[4] == "trough") or "-"
                 peak_lines.append(f"| {seas} | {100 * fill:.0f} % | {way} | {pk} | {tr} |")
     from hybrid.tanks import build_tanks
 

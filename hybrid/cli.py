@@ -119,7 +119,7 @@ def cmd_run(args):
     bar = tqdm(desc="steps", unit="step", disable=args.quiet)
     try:
         res = run_regular(setup, args.omega, amplitude=args.amplitude, heading_deg=args.heading, path=out,
-                          progress=bar.update, plane=plane_for_heading(args.heading))
+                          progress=bar.update, plane=plane_for_heading(args.heading), start=args.start)
     except Exception as e:
         bar.close()
         print(f"error: {e}; the steps done so far are in {out}", file=sys.stderr)
@@ -155,8 +155,8 @@ def cmd_rao(args):
     else:
         from .sweep import RunSpec, run_sweep
 
-        specs = [RunSpec(float(w), setup.model, setup.fill, args.heading, args.amplitude, args.tank_damping, args.gamma)
-                 for w in omegas]
+        specs = [RunSpec(float(w), setup.model, setup.fill, args.heading, args.amplitude, args.tank_damping, args.gamma,
+                         start=args.start) for w in omegas]
         res = run_sweep(case.path, specs, out, jobs=args.jobs, scheduler=args.scheduler, progress=not args.quiet,
                         desc="RAO (time domain)")
         rao = np.array([np.array(r["rao_real"]) + 1j * np.array(r["rao_imag"]) for r in res])
@@ -244,9 +244,14 @@ def cmd_compare(args):
     except ValueError as e:
         raise CaseError(str(e)) from None
     print(f"{'seas':5s} {'dof':5s} {'fill':>5s} {'way':10s} {'kind':6s} {'omega':>7s} {'deg/m':>7s}")
-    for seas, dof, fill, way, kind, w, a in table:
+    unsettled = False
+    for seas, dof, fill, way, kind, w, a, settled in table:
         if a > 1e-3:
-            print(f"{seas:5s} {dof:5s} {100 * fill:4.0f}% {way:10s} {kind:6s} {w:7.3f} {a:7.3f}")
+            unsettled |= not settled
+            print(f"{seas:5s} {dof:5s} {100 * fill:4.0f}% {way:10s} {kind:6s} {w:7.3f} {a:7.3f}{'' if settled else ' *'}")
+    if unsettled:
+        print("* from runs that did not settle within their longest duration: the amplitude of the last "
+              "Fourier window of a run still beating")
     for p in pngs:
         print(p)
     print(out / "curves.csv")
@@ -381,6 +386,10 @@ def build_parser():
             q.add_argument("--tank-damping", type=float, help="damping ratio of the linear sloshing modes")
         q.add_argument("--out", help="output path")
         q.add_argument("--quiet", action="store_true")
+        if damping:
+            q.add_argument("--start", choices=("rest", "periodic"), default="rest",
+                           help="time domain: from rest with the wave ramped up (default), or on the linear "
+                                "frequency-domain solution (ship, radiation memory, tanks) with the full wave")
 
     u = sub.add_parser("run", help="one regular-wave run of the ship with its tanks (HDF5)")
     u.add_argument("case")

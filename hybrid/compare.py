@@ -84,12 +84,19 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
             multisine_count[key] = n + 1
             continue
         way = "TD linear" if spec.model == "linear" else "TD VOF"
-        w, rows = curves.setdefault((name, spec.fill, way), ([], []))
+        w, rows, settled = curves.setdefault((name, spec.fill, way), ([], [], []))
         w.append(spec.omega)
         rows.append(np.array(r["rao_real"]) + 1j * np.array(r["rao_imag"]))
-    for k, (w, rows) in list(curves.items()):
-        curves[k] = (np.asarray(w), np.asarray(rows))
+        settled.append(bool(r["settled"]))
+    for k, (w, rows, *settled) in list(curves.items()):
+        curves[k] = (np.asarray(w), np.asarray(rows), np.asarray(settled[0] if settled else [True] * len(w), bool))
     return write_outputs(case, curves, fills, out, headings)
+
+
+def peak_settled(omega, settled, w_peak):
+    """A peak or trough is settled when the three samples its parabola goes through are."""
+    k = int(np.argmin(np.abs(np.asarray(omega) - w_peak)))
+    return bool(np.all(settled[max(k - 1, 0):k + 2]))
 
 
 def tank_marks(case, fill, heading_deg):
@@ -114,20 +121,23 @@ def write_outputs(case, curves, fills, out, headings):
             png = plot_raos(out / f"{label}_{name}_fill{100 * fill:.0f}.png", sel, heading, tank_marks(case, fill, heading),
                             f"{case.name}: {label} RAO, {name} seas, filling {100 * fill:.0f} %", dofs=(dof,))
             lines.append(str(png))
-            for way, (w, r) in sel.items():
+            for way, (w, r, settled) in sel.items():
                 amp = np.degrees(np.abs(r[:, dof]))
-                for wi, ai, ri in zip(w, amp, r[:, dof]):
-                    all_rows.append([name, fill, way, wi, ai, math.degrees(np.angle(ri))])
+                for wi, ai, ri, si in zip(w, amp, r[:, dof], settled):
+                    all_rows.append([name, fill, way, wi, ai, math.degrees(np.angle(ri)), si])
                 peaks, troughs = peaks_and_troughs(w, amp)
                 for kind, items in (("peak", peaks), ("trough", troughs)):
                     for wi, ai in items:
-                        table.append([name, label, fill, way, kind, wi, ai])
+                        table.append([name, label, fill, way, kind, wi, ai, peak_settled(w, settled, wi)])
+    # settled: the run's Fourier windows agreed within 1 % before its max_duration; where they did
+    # not (a beating run) the amplitude is that of its last window, one value within the range
+    # the last windows span
     with open(out / "curves.csv", "w") as f:
-        f.write("seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg\n")
+        f.write("seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg,settled\n")
         for row in all_rows:
-            f.write(f"{row[0]},{row[1]:g},{row[2]},{row[3]:.5g},{row[4]:.6g},{row[5]:.4g}\n")
+            f.write(f"{row[0]},{row[1]:g},{row[2]},{row[3]:.5g},{row[4]:.6g},{row[5]:.4g},{int(row[6])}\n")
     with open(out / "peaks.csv", "w") as f:
-        f.write("seas,dof,fill,way,kind,omega_rad_s,amplitude_deg_per_m\n")
+        f.write("seas,dof,fill,way,kind,omega_rad_s,amplitude_deg_per_m,settled\n")
         for row in table:
-            f.write(f"{row[0]},{row[1]},{row[2]:g},{row[3]},{row[4]},{row[5]:.4f},{row[6]:.4f}\n")
+            f.write(f"{row[0]},{row[1]},{row[2]:g},{row[3]},{row[4]},{row[5]:.4f},{row[6]:.4f},{int(row[7])}\n")
     return lines, table

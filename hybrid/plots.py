@@ -58,8 +58,9 @@ def plot_radiation(path, db, model, entries=((3, 3), (1, 1), (2, 2), (1, 3))):
 
 
 def plot_raos(path, curves, heading_deg, marks=(), title="", dofs=None):
-    """RAO amplitudes (m/m, deg/m). curves: {label: (omega, rao (n, 6))}; marks: frequencies to
-    mark (tank natural frequencies), as (omega, label); dofs: default those the heading excites."""
+    """RAO amplitudes (m/m, deg/m). curves: {label: (omega, rao (n, 6)[, settled (n,) bool])}, the
+    points of runs that did not settle drawn hollow; marks: frequencies to mark (tank natural
+    frequencies), as (omega, label); dofs: default those the heading excites."""
     if dofs is None:
         beam = abs(math.sin(math.radians(heading_deg))) > 0.7
         dofs = (1, 2, 3) if beam else (0, 2, 4)
@@ -67,9 +68,14 @@ def plot_raos(path, curves, heading_deg, marks=(), title="", dofs=None):
     axes = axes[0]
     for ax, i in zip(axes, dofs):
         scale, unit = (180.0 / np.pi, "deg/m") if i >= 3 else (1.0, "m/m")
-        for label, (w, r) in curves.items():
+        for label, (w, r, *settled) in curves.items():
             style = "o-" if len(w) < 25 else "-"
-            ax.plot(w, scale * np.abs(np.asarray(r)[:, i]), style, ms=3, label=label)
+            amp = scale * np.abs(np.asarray(r)[:, i])
+            line, = ax.plot(w, amp, style, ms=3, label=label)
+            if settled and not np.all(settled[0]):
+                off = ~np.asarray(settled[0], bool)
+                ax.plot(np.asarray(w)[off], amp[off], "o", ms=6, mfc="white", mec=line.get_color(),
+                        label=f"{label}: not settled")
         for w0, lab in marks:
             ax.axvline(w0, color="0.6", lw=0.8, ls="--")
             ax.text(w0, ax.get_ylim()[1] * 0.95, lab, rotation=90, fontsize=7, va="top", ha="right", color="0.4")

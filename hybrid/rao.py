@@ -136,23 +136,60 @@ def plane_for_heading(heading_deg):
     return "longitudinal" if abs(math.cos(math.radians(heading_deg))) > 0.7 else "transverse"
 
 
+START_DAMPING_RATIO = 0.0     # of the linear modes a VOF run starts on: the full-scale sections hardly damp
+
+
+def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, damping_ratio=START_DAMPING_RATIO):
+    """Put a run on the frequency-domain periodic solution at t = 0: the ship's complex motion X
+    (linear tanks: the run's own; VOF sections: linear tanks of the given modal damping ratio),
+    each tank started on its linear response to X, and the linear tanks' loads at t = -dt and 0
+    for the first step's prediction. Returns (X, loads0)."""
+    if setup.model == "vof":
+        lin = build_tanks(setup.case, setup.fill, "linear", damping_ratio=damping_ratio)
+        for tk in tanks:
+            tk.linear_damping_ratio = damping_ratio
+    else:
+        lin = [tk for tk in tanks if setup.model == "linear"]
+    x = amplitude * frequency.response(setup.ship, [omega], heading_deg, lin)[0]
+    for tk in tanks:
+        tk.start_periodic(omega, x)
+    if setup.model in ("vof", "linear"):
+        t_mat = [tk.frequency_matrix(omega) for tk in lin]
+        loads0 = [np.array([np.real(-T @ x * np.exp(1j * omega * t)) for T in t_mat]) for t in (-dt, 0.0)]
+    else:
+        loads0 = None
+    return x, loads0
+
+
 def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None,
-                plane="transverse", max_duration=None):
+                plane="transverse", max_duration=None, start="rest"):
     """One regular-wave run, extended until the Fourier amplitudes have settled. plane: of the VOF
-    tank sections (transverse for beam seas, longitudinal for head seas)."""
+    tank sections (transverse for beam seas, longitudinal for head seas). start: "rest" (the wave
+    ramped up over the case's ramp_periods) or "periodic" (ship and tanks on the linear
+    frequency-domain solution at t = 0, the wave at full height: periodic_start)."""
+    if start not in ("rest", "periodic"):
+        raise ValueError(f"start must be 'rest' or 'periodic', got {start!r}")
     sim = setup.case.simulation
     amplitude = sim.wave_amplitude if amplitude is None else amplitude
     T = 2 * math.pi / omega
     dt = setup.time_step(omega)
-    wave = RegularWave(amplitude, omega, heading_deg, sim.ramp_periods * T).bind(setup.ship.database)
+    ramp = sim.ramp_periods * T if start == "rest" else 0.0
+    wave = RegularWave(amplitude, omega, heading_deg, ramp).bind(setup.ship.database)
     tanks = setup.tanks(plane)
+    periodic = loads0 = None
+    if start == "periodic":
+        x0, loads0 = periodic_start(setup, tanks, omega, amplitude, heading_deg, dt)
+        periodic = (omega, x0)
     names = [f"{tk.geometry.spec.name}_{k}" for tk in tanks for k in tk.probes()]
     inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
-              "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill}
+              "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill, "start": start}
     rec = RunRecorder(path, [tk.geometry.spec.name for tk in tanks], names, inputs)
-    run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec)
+    run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec, periodic=periodic, loads0=loads0)
     max_duration = sim.max_duration if max_duration is None else max_duration
-    duration = min(sim.ramp_periods * T + max(20 * T, 150.0), max_duration)
+    if start == "rest":
+        duration = min(ramp + max(20 * T, 150.0), max_duration)
+    else:                         # two windows: what must die out is the linear model's error alone
+        duration = min(2 * sim.fit_periods * T, max_duration)
     settled, change = False, math.inf
     while True:
         h = run.run(duration, progress)

@@ -99,6 +99,12 @@ class ShipState:
     v: np.ndarray
     a: np.ndarray
 
+    @classmethod
+    def harmonic(cls, omega, x, t=0.0):
+        """The state at t of the harmonic motion Re(x exp(i w t)), x (6,) complex."""
+        z = np.asarray(x, complex) * np.exp(1j * omega * t)
+        return cls(t, z.real.copy(), (1j * omega * z).real, (-omega**2 * z).real)
+
 
 class CumminsIntegrator:
     """Fixed step dt. step(f) returns the trial state at t + dt for the total external force f
@@ -115,12 +121,20 @@ class CumminsIntegrator:
         self._lu = lu_factor(self._m + 0.5 * h * self._b + 0.25 * h * h * ship.stiffness)
         self._started = False
 
-    def start(self, x0=None, v0=None, f0=None):
+    def start(self, x0=None, v0=None, f0=None, periodic=None):
         """Initial displacement and velocity (e.g. a free-decay test); the acceleration follows.
-        Once, before the first step."""
+        periodic (omega, X): start on the harmonic motion Re(X exp(i w t)) instead, as if it had
+        gone on for ever (the radiation memory holds its past velocities). Once, before the first
+        step."""
         if self._started:
             raise RuntimeError("start() comes once, before the first step")
         self._started = True
+        if periodic is not None:
+            omega, amp = periodic
+            self.state = ShipState.harmonic(omega, amp)
+            self.memory.start(self.state.v, periodic=(omega, 1j * omega * np.asarray(amp, complex)))
+            self._v_prev = ShipState.harmonic(omega, amp, -self.dt).v
+            return
         x0 = np.zeros(6) if x0 is None else np.asarray(x0, float)
         v0 = np.zeros(6) if v0 is None else np.asarray(v0, float)
         f0 = np.zeros(6) if f0 is None else np.asarray(f0, float)

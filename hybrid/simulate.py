@@ -82,11 +82,15 @@ class RunRecorder:
 class CoupledRun:
     """A ship, its tanks and a wave, advanced on a fixed coupling step."""
 
-    def __init__(self, ship: Ship, tanks, wave, dt, *, memory="convolution", recorder=None, x0=None, v0=None):
+    def __init__(self, ship: Ship, tanks, wave, dt, *, memory="convolution", recorder=None, x0=None, v0=None,
+                 periodic=None, loads0=None):
+        """periodic (omega, X): the ship starts on the harmonic motion Re(X exp(i w t)) (its radiation
+        memory filled with that motion's past); the tanks are started by the caller. loads0 (n_tanks,
+        6): the tanks' loads at t = 0 and one step before, for the first step's prediction."""
         self.ship, self.tanks, self.wave, self.dt = ship, list(tanks), wave, float(dt)
         self.integrator = CumminsIntegrator(ship, dt, memory)
-        self.integrator.start(x0, v0, wave.force(0.0) if wave is not None else None)
-        self._loads = [np.zeros((len(self.tanks), 6))] * 2
+        self.integrator.start(x0, v0, wave.force(0.0) if wave is not None else None, periodic=periodic)
+        self._loads = [np.zeros((len(self.tanks), 6))] * 2 if loads0 is None else [np.asarray(l, float) for l in loads0]
         names = []
         for i, tank in enumerate(self.tanks):
             names += [f"{tank.geometry.spec.name}_{k}" for k in tank.probes()]

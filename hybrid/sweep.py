@@ -46,12 +46,15 @@ class RunSpec:
     gamma: float | None = None
     vof_cells: tuple | None = None
     max_duration: float | None = None   # s (None: the case's)
+    start: str = "rest"              # or "periodic": on the frequency-domain solution (rao.run_regular)
 
     @property
     def key(self):
         parts = _key_parts(self, [f"a{self.amplitude:g}"] if self.amplitude is not None else [])
         if self.max_duration is not None:
             parts.append(f"t{self.max_duration:g}")
+        if self.start != "rest":
+            parts.append(f"s{self.start}")
         parts.append(f"w{self.omega:.4f}")
         return "_".join(parts)
 
@@ -129,7 +132,7 @@ def run_one(case_path, spec: RunSpec, run_dir):
                             path=path, plane=plane)
     else:
         res = run_regular(setup, spec.omega, amplitude=spec.amplitude, heading_deg=spec.heading_deg, path=path,
-                          plane=plane, max_duration=spec.max_duration)
+                          plane=plane, max_duration=spec.max_duration, start=spec.start)
     d = res.to_json()
     d["spec"] = asdict(spec)
     tmp = run_dir / f".{spec.key}.json.tmp"

@@ -80,11 +80,19 @@ class ConvolutionMemory:
         window = self._buf[self._head:self._head + self.length]
         return np.tensordot(self._k_hist, window, axes=([0, 2], [0, 1]))
 
-    def start(self, xdot0):
-        """Initial velocity at t = 0 (default: rest). Must come before the first advance."""
+    def start(self, xdot0, periodic=None):
+        """Initial velocity at t = 0 (default: rest). Must come before the first advance.
+        periodic (omega, V): the velocity has been Re(V exp(i w t)) since before the memory's
+        horizon (a run started on a periodic solution), and xdot0 is its value at 0."""
         if self._steps:
             raise RuntimeError("start() must be called before the first advance()")
-        self._push(0.5 * np.asarray(xdot0, float))   # trapezoid end weight: xdot_0 always has 1/2
+        if periodic is None:
+            self._push(0.5 * np.asarray(xdot0, float))   # trapezoid end weight: xdot_0 always has 1/2
+            return
+        omega, amp = periodic
+        for k in range(self.length - 1, 0, -1):
+            self._push(np.real(np.asarray(amp, complex) * np.exp(-1j * omega * k * self.dt)))
+        self._push(np.asarray(xdot0, float))
 
     def _push(self, v):
         self._buf[self._head] = v
@@ -214,8 +222,16 @@ class StateSpaceMemory:
         kernel = _as_matrix_kernel(kernel)
         return cls(fit_state_space(t, kernel, **fit_options), kernel.shape[1], dt)
 
-    def start(self, xdot0):
+    def start(self, xdot0, periodic=None):
+        """Initial velocity; periodic (omega, V): the velocity has been Re(V exp(i w t)) for ever, and
+        each mode's state is its steady response z = V_j / (i w - s) (half of it, and the conjugate
+        frequency's half)."""
         self._u_prev = np.asarray(xdot0, float).copy()
+        if periodic is not None:
+            omega, amp = periodic
+            v = np.asarray(amp, complex)[self._col]
+            s = np.concatenate([f.poles for f in self.fits]) if self.fits else np.zeros(0, complex)
+            self._z = 0.5 * (v / (1j * omega - s) + np.conj(v) / (-1j * omega - s))
 
     def _predicted(self):
         return self._ex * self._z + self._p0 * self._u_prev[self._col]

@@ -1,4 +1,5 @@
 """`hybrid tanks`, `hybrid rao`, `hybrid run` end to end, and their errors."""
+import json
 from pathlib import Path
 
 import h5py
@@ -88,8 +89,17 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     pngs, table = compare(case, fills=[0.56], out=tmp_path, jobs=2, grid=grid, progress=False)
     assert sorted(p.split("/")[-1] for p in pngs) == ["pitch_head_fill56.png", "roll_beam_fill56.png"]
     lines = (tmp_path / "curves.csv").read_text().splitlines()
-    assert lines[0] == "seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg"
+    assert lines[0] == "seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg,settled"
     rows = [ln.split(",") for ln in lines[1:]]
+    # the frequency-domain and multisine curves are settled by nature; a run's flag is its record's
+    assert {r[6] for r in rows if r[2] in ("FD frozen", "FD linear", "TD VOF multisine")} == {"1"}
+    records = [json.loads(p.read_text()) for p in (tmp_path / "runs").glob("*.json")]
+    flags = {(round(r["omega_rad_s"], 5), r["spec"]["model"], r["spec"]["heading_deg"]): str(int(r["settled"]))
+             for r in records if "settled" in r}
+    for r in rows:
+        if r[2] in ("TD linear", "TD VOF"):
+            model = "linear" if r[2] == "TD linear" else "vof"
+            assert r[6] == flags[(round(float(r[3]), 5), model, 90.0 if r[0] == "beam" else 180.0)]
     ways = {(r[0], r[2]) for r in rows}
     assert ways == {(s, w) for s in ("beam", "head") for w in ("FD frozen", "FD linear", "TD linear", "TD VOF")} | {
         ("beam", "TD VOF multisine")}
@@ -105,7 +115,7 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     peak = max(fd.values())
     for w, a in td.items():
         assert abs(a - fd[round(w, 5)]) < 0.02 * peak, (w, a, fd[round(w, 5)])
-    assert (tmp_path / "peaks.csv").read_text().startswith("seas,dof,fill,way,kind")
+    assert (tmp_path / "peaks.csv").read_text().startswith("seas,dof,fill,way,kind,omega_rad_s,amplitude_deg_per_m,settled")
 
 
 def test_rao_multisine_one_run_matches_frequency_domain(coarse_fpso, tmp_path, capsys):

@@ -213,3 +213,30 @@ def test_one_irregular_run_gives_the_rao_of_the_regular_sweep(coarse_fpso):
         reg = run_regular(setup, wr).rao[3]
         est = np.interp(wr, w, r.rao[sel, 3].real) + 1j * np.interp(wr, w, r.rao[sel, 3].imag)
         assert abs(est - reg) < 0.05 * np.abs(fd[:, 3]).max()
+
+
+def test_a_run_started_on_the_frequency_domain_solution_is_periodic_at_once(coarse_fpso):
+    """Linear tanks at 18 %, 0.4 and 0.57 rad/s (the coupled peaks): started on the frequency-domain
+    solution (ship motion, radiation memory of its past, tank modes) the first 5-period window is
+    the frequency domain's within 0.5 % of the roll peak and the run settles in its first check
+    (two windows); from rest the first window after the ramp is off by more than 2 % (4.7 and 16 %; the warm start 0.07 and 0.06 %)."""
+    from hybrid.rao import harmonic_fit
+
+    case, db = coarse_fpso
+    setup = Setup.build(case, fill=0.18, model="linear", gamma=0.10, db=db)
+    peak = np.abs(frequency_domain(setup, np.linspace(0.3, 0.8, 51))[:, 3]).max()
+    for w in (0.4, 0.57):
+        T = 2 * np.pi / w
+        fd = frequency_domain(setup, [w])[0]
+        warm = run_regular(setup, w, start="periodic")
+        assert warm.settled and warm.duration == pytest.approx(10 * T, abs=0.2)
+        h = warm.history
+        first = h["t"] <= 5 * T + 1e-9
+        x_first = np.array([harmonic_fit(h["t"][first], h["x"][first, i], w) for i in range(6)])
+        assert abs(x_first[3] - fd[3]) < 0.005 * peak, (w, abs(x_first[3] - fd[3]) / peak)
+        cold = run_regular(setup, w)
+        h = cold.history
+        ramp = case.simulation.ramp_periods * T
+        first = (h["t"] > ramp) & (h["t"] <= ramp + 5 * T + 1e-9)
+        assert abs(harmonic_fit(h["t"][first], h["x"][first, 3], w) - fd[3]) > 0.02 * peak
+        assert abs(warm.rao[3] - cold.rao[3]) < 0.005 * peak

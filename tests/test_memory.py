@@ -18,13 +18,15 @@ def _coupled_kernel(t):
     return k, pairs
 
 
-def _steady_error(memory, pairs, omega, dt, t_end=120.0):
+def _steady_error(memory, pairs, omega, dt, t_end=120.0, periodic=False, early=False):
+    """Largest error of the memory force over the last 4 periods (early: the first 4); periodic:
+    the memory started as if the motion had always gone on."""
     amp = np.array([0.5, 0.02])                 # e.g. 0.5 m sway and 0.02 rad roll
     n = int(round(t_end / dt))
     tt = np.arange(n + 1) * dt
     xd = amp[None, :] * omega * np.cos(omega * tt)[:, None]
     xdd = -amp[None, :] * omega**2 * np.sin(omega * tt)[:, None]
-    memory.start(xd[0])
+    memory.start(xd[0], periodic=(omega, amp * omega) if periodic else None)
     mu = np.zeros((n + 1, 2))
     for k in range(1, n + 1):
         mu[k] = memory.advance(xd[k])
@@ -33,7 +35,7 @@ def _steady_error(memory, pairs, omega, dt, t_end=120.0):
         da = s * an.added_mass_minus_inf([omega], a, b, c)[0]
         bb = s * an.damping([omega], a, b, c)[0]
         ref[:, i] += da * xdd[:, j] + bb * xd[:, j]
-    late = tt > t_end - 4 * 2 * np.pi / omega
+    late = (tt > 0) & (tt < 4 * 2 * np.pi / omega) if early else tt > t_end - 4 * 2 * np.pi / omega
     return np.max(np.abs(mu[late] - ref[late]), axis=0) / np.max(np.abs(ref[late]), axis=0)
 
 
@@ -46,6 +48,22 @@ def test_harmonic_steady_state_within_one_percent(kind, omega):
     mem = ConvolutionMemory(t, k, dt, tol=1e-5) if kind == "convolution" else StateSpaceMemory.from_kernel(t, k, dt)
     err = _steady_error(mem, pairs, omega, dt)
     assert np.all(err < 0.01), err
+
+
+@pytest.mark.parametrize("kind", ["convolution", "state_space"])
+def test_a_periodic_start_is_steady_from_the_first_step(kind):
+    """Started with the past of a harmonic motion (a run begun on the frequency-domain solution),
+    the memory force is the steady (A(w) - A(inf)) xddot + B(w) xdot within 1 % from the first
+    step on; started from the velocity alone it is off by far more over the first periods."""
+    t = np.linspace(0, 100, 10001)
+    k, pairs = _coupled_kernel(t)
+    dt, omega = 0.05, 1.1
+    make = lambda: (ConvolutionMemory(t, k, dt, tol=1e-5) if kind == "convolution"
+                    else StateSpaceMemory.from_kernel(t, k, dt))
+    warm = _steady_error(make(), pairs, omega, dt, t_end=30.0, periodic=True, early=True)
+    assert np.all(warm < 0.01), warm
+    cold = _steady_error(make(), pairs, omega, dt, t_end=30.0, periodic=False, early=True)
+    assert np.max(cold) > 0.1, cold
 
 
 def test_convolution_is_second_order():

@@ -319,3 +319,48 @@ def test_roll_moment_theory_static_limit():
     m = roll_moment(L, h, height, phi, 1e-5, 0.0)["moment"]
     static = 9.81 * phi * (1000.0 * L * h**2 / 2 + 999.0 * L**3 / 12 + 1.0 * L * (height**2 - h**2) / 2)
     assert abs(m) == pytest.approx(static, rel=1e-6)
+
+
+def test_a_start_on_the_linear_solution_has_no_free_sloshing():
+    """Sway 2 mm at 0.6 w1, 50 x 35 cells: started on the linear solution (the modes' surface and
+    flow, vof2d.linear.forced_modes and relative_velocity, through Tank.start_flow) the wall
+    elevation over the first 5 periods is the forced harmonic within 3 % of linear theory, with a
+    free first mode below 5 % of it; started from rest under the same motion the free mode is as
+    large as the forced one. The start keeps the volume of the still fill."""
+    from vof2d.linear import forced_modes, odd_modes, relative_velocity
+
+    b, h, height, amp = 1.0, 0.35, 0.7, 0.002
+    md = odd_modes(b, h, modes=60)
+    w1 = float(np.sqrt(md.omega2[0]))
+    w = 0.6 * w1
+    period = 2 * np.pi / w
+    xs = -1j * amp                                    # x = amp sin(w t)
+    a = forced_modes(md, w, -w**2 * xs, 0.0)
+    lin = sway_response(b, h, amp, w)["eta_left"]
+    assert abs(np.sum(a) - lin) < 1e-12 * abs(lin)
+
+    def motion(tt):
+        return TankMotion(a_origin=(float(np.real(-w**2 * xs * np.exp(1j * w * tt))), 0.0))
+
+    free = {}
+    for start in ("linear", "rest"):
+        t = Tank(b, height, h, cells=(50, 35))
+        if start == "linear":
+            a0, a_dot = a.real, (1j * w * a).real
+            t.start_flow(lambda x: np.sum(a0 * np.cos(md.k * (np.asarray(x)[..., None] + b / 2)), axis=-1),
+                         lambda x, y: relative_velocity(md, h, a_dot, 0.0, x, y), motion(0.0))
+            assert t.liquid_volume() == pytest.approx(b * h, rel=1e-6)
+        dt = period / 40
+        ts, eta = [], []
+        for _ in range(5 * 40):
+            t.advance(dt, motion(t.t), motion(t.t + dt))
+            ts.append(t.t)
+            eta.append(t.surface_elevation(-b / 2 + t.dx / 2)[0])
+        ts, eta = np.array(ts), np.array(eta)
+        basis = np.column_stack([f(wk * ts) for wk in (w, w1) for f in (np.cos, np.sin)])
+        c, *_ = np.linalg.lstsq(basis, eta, rcond=None)
+        forced, free[start] = c[0] - 1j * c[1], abs(c[2] - 1j * c[3])
+        if start == "linear":
+            assert abs(forced) == pytest.approx(abs(lin), rel=0.03)
+            assert free[start] < 0.05 * abs(forced), (free, abs(forced))
+    assert free["rest"] > 0.5 * abs(lin), (free, abs(lin))

@@ -118,3 +118,13 @@ def test_cross_spectral_rao_recovers_a_known_filter():
     assert np.max(np.abs(h[sel, 0] - expected0)) < 0.02 * 2.0
     assert np.max(np.abs(h[sel, 1] - expected1)) < 0.05 * np.abs(expected1).max()
     assert np.min(coh[sel, 1]) > 0.95
+
+
+def test_a_peak_is_settled_only_when_its_three_samples_are():
+    from hybrid.compare import peak_settled
+
+    w = np.array([0.3, 0.4, 0.5, 0.6, 0.7])
+    settled = np.array([True, True, True, False, True])
+    assert peak_settled(w, settled, 0.41)          # samples 0.3, 0.4, 0.5
+    assert not peak_settled(w, settled, 0.52)      # 0.4, 0.5, 0.6: 0.6 did not settle
+    assert not peak_settled(w, settled, 0.69)

@@ -41,6 +41,51 @@ def odd_modes(breadth, depth, centre_height=0.0, *, g=9.81, modes=60):
     return OddModes(n, k, g * k * np.tanh(k * h), xn, psin)
 
 
+def forced_modes(md: OddModes, omega, x_ddot, phi, *, g=9.81, damping_ratio=0.0):
+    """Complex amplitudes a_n (exp(+i w t)) of the odd modes in steady harmonic motion of the tank:
+    x_ddot the horizontal acceleration of the point (0, y_C) and phi the heel about it (complex
+    amplitudes), a modal damping ratio zeta:
+
+        a_n'' + 2 zeta w_n a_n' + w_n^2 a_n = -(w_n^2 / g) [x_n (x_C'' + g phi) + psi_n phi'']."""
+    wn2 = md.omega2
+    forcing = -(wn2 / g) * (md.x * (x_ddot + g * phi) - omega**2 * md.psi * phi)
+    return forcing / (wn2 - omega**2 + 2j * damping_ratio * np.sqrt(wn2) * omega)
+
+
+def relative_velocity(md: OddModes, depth, a_dot, phi_dot, x, y):
+    """The liquid's velocity (u, v) relative to the tank at the points (x, y) (tank coordinates,
+    broadcast) of the linear solution whose modes move at a_n' while the tank turns at phi_dot about
+    (0, y_C): the modes' potentials R_n cos(k_n xi) cosh(k_n y) / cosh(k_n h), R_n = a_n' /
+    (k_n tanh k_n h), whose vertical velocity at y = h is the surface's a_n' cos(k_n xi), plus the
+    Stokes-Joukowski flow less the rigid turn, phi_dot (chi_x, chi_y - 2 x) with
+    chi = sum (2 x_n / k_n) cos(k_n xi) (cosh k_n y - cosh k_n (h - y)) / sinh k_n h (zero normal
+    velocity on the walls, the bottom and the mean surface). The series hold in 0 <= y <= h: above
+    the mean surface y is taken as h."""
+    h = depth
+    xi = np.asarray(x, float)[..., None] + 0.5 * np.pi / md.k[0]      # x + L/2, as k_1 = pi / L
+    yy = np.clip(np.asarray(y, float), 0.0, h)[..., None]
+    k, xn = md.k, md.x
+    sn, cs = np.sin(k * xi), np.cos(k * xi)
+    # ratios of hyperbolic functions with non-positive exponents only
+    e2h = np.exp(-2.0 * k * h)
+    ch_y = (np.exp(k * (yy - h)) + np.exp(-k * (yy + h))) / (1.0 + e2h)          # cosh(k y) / cosh(k h)
+    sh_y = (np.exp(k * (yy - h)) - np.exp(-k * (yy + h))) / (1.0 + e2h)          # sinh(k y) / cosh(k h)
+    r = np.asarray(a_dot, float) / np.tanh(k * h)                                 # R_n k_n
+    u = -np.sum(r * sn * ch_y, axis=-1)
+    v = np.sum(r * cs * sh_y, axis=-1)
+    if phi_dot:
+        d = 1.0 - e2h
+        c_plus = (np.exp(k * (yy - h)) + np.exp(-k * (yy + h))) / d                # cosh(k y) / sinh(k h)
+        c_minus = (np.exp(-k * yy) + np.exp(k * (yy - 2.0 * h))) / d               # cosh(k (h - y)) / sinh(k h)
+        s_plus = (np.exp(k * (yy - h)) - np.exp(-k * (yy + h))) / d                # sinh(k y) / sinh(k h)
+        s_minus = (np.exp(-k * yy) - np.exp(k * (yy - 2.0 * h))) / d               # sinh(k (h - y)) / sinh(k h)
+        chi_x = -np.sum(2.0 * xn * sn * (c_plus - c_minus), axis=-1)
+        chi_y = np.sum(2.0 * xn * cs * (s_plus + s_minus), axis=-1)
+        u = u + phi_dot * chi_x
+        v = v + phi_dot * (chi_y - 2.0 * np.asarray(x, float))
+    return u, v
+
+
 def sway_response(breadth, depth, amplitude, omega, *, rho=1000.0, g=9.81, modes=60, rigid_mass=None):
     """Steady response to the sway x_T = amplitude sin(omega t): complex amplitudes Z with
     signal(t) = Re(Z exp(i omega t)) of the elevation at the left wall (x = -L/2, m) and of the
@@ -48,10 +93,10 @@ def sway_response(breadth, depth, amplitude, omega, *, rho=1000.0, g=9.81, modes
     (default rho L h). Returns {"eta_left": Z, "force": Z}."""
     L, h = breadth, depth
     md = odd_modes(L, h, g=g, modes=modes)
-    k, wn2, xn = md.k, md.omega2, md.x
+    k, xn = md.k, md.x
     # x_T = A sin(wt) = Re(-i A e^{iwt}); x_T'' = Re(i A w^2 e^{iwt})
     xdd = 1j * amplitude * omega**2
-    a = -(wn2 / g) * xn * xdd / (wn2 - omega**2)
+    a = forced_modes(md, omega, xdd, 0.0, g=g)
     m = rho * L * h if rigid_mass is None else rigid_mass
     force = -m * xdd - 2.0 * rho * np.sum((g * a + xn * xdd) * np.tanh(k * h) / k)
     return {"eta_left": complex(np.sum(a)), "force": complex(force)}
@@ -73,9 +118,8 @@ def roll_response(breadth, depth, amplitude, omega, centre_height, *, g=9.81, mo
     at omega -> 0 the surface stays level in space (eta = -phi x in the tank).
     """
     md = odd_modes(breadth, depth, centre_height, g=g, modes=modes)
-    wn2, xn, psin = md.omega2, md.x, md.psi
     phi = -1j * amplitude                   # amplitude sin(wt) = Re(-i A e^{iwt})
-    a = -(wn2 / g) * (g * xn - omega**2 * psin) * phi / (wn2 - omega**2)
+    a = forced_modes(md, omega, 0.0, phi, g=g)
     return {"eta_left": complex(np.sum(a)), "modes": a}
 
 

@@ -291,6 +291,28 @@ class Tank:
         self._project(us, vs, ru, rv, 1.0)
         self.p = p_keep                      # the impulse is not the pressure of the flow
 
+    def start_flow(self, surface, velocity, motion=None):
+        """Restart the tank at t = 0 from a free surface and a flow: surface x -> elevation (m) above
+        fill_depth, velocity (x, y) -> (u, v) relative to the tank (m/s), both in tank coordinates and
+        evaluated at the faces; motion: the TankMotion at t = 0. One projection then makes the flow
+        divergence-free and wall-tight (a field that is both in the liquid is changed there by about
+        rho_gas / rho_liquid of itself: the gas takes the rest). The liquid volume is the surface's."""
+        if self.steps:
+            raise RuntimeError("start_flow() comes before the first advance()")
+        self.vof.c[...] = self._initial_fraction(surface)
+        self.volume0 = self.vof.volume()
+        us, _ = velocity(self.x_f[:, None], self.y_c[None, :])
+        _, vs = velocity(self.x_c[:, None], self.y_f[None, :])
+        us = np.array(np.broadcast_to(us, self.u.shape), float)
+        vs = np.array(np.broadcast_to(vs, self.v.shape), float)
+        us[0], us[-1] = 0.0, 0.0
+        vs[:, 0], vs[:, -1] = 0.0, 0.0
+        ru, rv = self._face_densities(self.density())
+        self._project(us, vs, ru, rv, 1.0)
+        motion = motion or TankMotion()
+        self._phi0 = motion.phi
+        self.p = self._hydrostatic_pressure(motion)      # the first pressure solve's starting guess
+
     def _restore(self, b):
         (self.vof.c[...], self.u, self.v, self.p, self.t, self.steps, self.vof.steps) = b
 

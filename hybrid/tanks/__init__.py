@@ -7,7 +7,10 @@ Every model is built for one tank of the case at one filling and offers:
           end of the step, in excess of the frozen liquid's, for the ship's motion going from
           state s0 to s1 (hybrid.ship.ShipState);
   frequency_matrix(w) -> (6, 6) complex T(w) (load -T x), for the models that have one;
-  probes() -> dict of named scalars to record (free-surface elevations at the walls, m).
+  probes() -> dict of named scalars to record (free-surface elevations at the walls, m);
+  start_periodic(w, x): before the first step, put the liquid on its linear steady response to
+          the ship's harmonic motion Re(x exp(i w t)) (x (6,) complex), for runs that start on
+          the frequency-domain solution instead of from rest.
 
 Models: "none" (no liquid: the ship's frozen liquid is replaced by ballast at the reference
 point, see Ship.with_cargo), "rigid" (frozen: adds nothing), "linear" (hybrid.tanks.linear),
@@ -115,6 +118,9 @@ class RigidTank:
 
     def probes(self):
         return {}
+
+    def start_periodic(self, omega, x):
+        pass
 
 
 def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None, plane="transverse"):

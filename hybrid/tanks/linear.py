@@ -84,6 +84,12 @@ class SloshPlane:
         zss, zsa, zas, zaa = Z[:2, :2], Z[:2, 2:], Z[2:, :2], Z[2:, 2:]
         return zss - zsa @ np.linalg.solve(zaa, zas)
 
+    def modal_response(self, omega, q):
+        """Complex mode amplitudes a_n in steady harmonic motion q = (X_C, phi) of the plane."""
+        M, C, K = self.matrices()
+        Z = K + 1j * omega * C - omega**2 * M
+        return -np.linalg.solve(Z[2:, 2:], Z[2:, :2] @ np.asarray(q, complex))
+
     @property
     def equivalent_masses(self):
         """Graham-Rodriguez sloshing masses m_n (kg) and their heights above the bottom (m)."""
@@ -160,6 +166,17 @@ class LinearTank:
             self.planes.append((SloshPlane(breadth=breadth, width=width, **common),
                                 geometry.plane_map(plane)[[0, 2]]))
         self._integrators = None
+        self._start = None            # per plane (a, a') at t = 0, from start_periodic
+
+    def start_periodic(self, omega, x):
+        """Start the modes at t = 0 on their steady response to the ship's harmonic motion x (6,)
+        complex (exp(+i w t))."""
+        if self._integrators is not None:
+            raise RuntimeError("start_periodic() comes before the first advance()")
+        self._start = []
+        for p, J in self.planes:
+            a = p.modal_response(omega, J @ np.asarray(x, complex))
+            self._start.append((a.real.copy(), (1j * omega * a).real))
 
     @property
     def natural_frequencies(self):
@@ -176,6 +193,8 @@ class LinearTank:
     def advance(self, dt, s0, s1):
         if self._integrators is None or self._integrators[0].dt != dt:
             self._integrators = [ModalIntegrator(p, dt) for p, _ in self.planes]
+            for integ, (a, a_dot) in zip(self._integrators, self._start or ()):
+                integ.a, integ.adot = a.copy(), a_dot.copy()
         load = np.zeros(6)
         for (p, J), integ in zip(self.planes, self._integrators):
             f0 = integ.modal_force(*self._plane_motion(J, s0))

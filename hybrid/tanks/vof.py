@@ -15,6 +15,9 @@ import math
 import numpy as np
 
 from vof2d import AIR, Fluid, Tank, TankMotion
+from vof2d.linear import forced_modes, odd_modes, relative_velocity
+
+from ..ship import ShipState
 
 
 def _rot(phi):
@@ -64,6 +67,23 @@ class VofTank:
         f = _rot(m1.phi) @ np.array([loads.force_x, loads.force_y])
         f0, mom0 = self._frozen(m1)
         return self.J.T @ (np.array([f[0] - f0[0], f[1] - f0[1], loads.moment - mom0]) * self.width)
+
+    linear_damping_ratio = 0.0    # of the linear modes start_periodic puts the section on
+
+    def start_periodic(self, omega, x, modes=60):
+        """Start the section at t = 0 on the linear periodic solution for the ship's harmonic motion
+        x (6,) complex (exp(+i w t)): the odd modes' surface and flow (vof2d.linear.forced_modes and
+        relative_velocity) for the section's sway and heel, modal damping linear_damping_ratio."""
+        q = self.J @ np.asarray(x, complex)
+        t = self.tank
+        md = odd_modes(t.breadth, t.fill_depth, self.centre[1], g=self.g, modes=modes)
+        a = forced_modes(md, omega, -omega**2 * q[0], q[2], g=self.g, damping_ratio=self.linear_damping_ratio)
+        a0, a_dot = a.real, (1j * omega * a).real
+        xi = lambda xs: np.asarray(xs, float)[..., None] + 0.5 * t.breadth
+        surface = lambda xs: np.sum(a0 * np.cos(md.k * xi(xs)), axis=-1)
+        phi_dot = float((1j * omega * q[2]).real)
+        velocity = lambda xs, ys: relative_velocity(md, t.fill_depth, a_dot, phi_dot, xs, ys)
+        t.start_flow(surface, velocity, self._motion(ShipState.harmonic(omega, x)))
 
     def probes(self):
         L = self.tank.breadth

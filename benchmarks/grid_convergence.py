@@ -1,0 +1,277 @@
+"""Grid convergence of the FPSO's VOF roll RAO (issue 14): which grid is converged, and how far
+each grid is from the grid-converged value.
+
+    python benchmarks/grid_convergence.py [--jobs 2] [--grids 24x17 48x34 96x68 192x136]
+                                          [--out results/grid] [--report] [--md FILE] [--plot PNG]
+
+Two parts, on grids each twice as fine as the last:
+  coupled: the roll RAO in 1 m beam waves with both tanks as VOF sections, at each filling on the
+    sweep frequencies nearest the peaks and the trough of the production-grid curve and one
+    between (benchmarks/flagship_sweep.py's frequencies; runs start on the frequency-domain
+    solution and go on until settled, at most 800 s); one result file per run under OUT/runs,
+    resumable (hybrid.sweep);
+  forced: one section (the aft tank) driven by the ship's frequency-domain motion at 18 %,
+    0.57 rad/s, without coupling: the roll moment and sway force on the ship and the port wall's
+    elevation, which separates the tank's grid error from the coupling's.
+For every quantity, the three finest grids give the observed order, Richardson's estimate of the
+grid-converged value and its uncertainty (hybrid.grid_convergence: GCI). The default grid then
+follows: the coarsest whose peaks are within 2 % of the converged estimate and whose troughs are
+within 0.02 deg/m of it. --md writes the tables as markdown (docs/validation.md takes them in).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).parent))
+from flagship_sweep import MAX_DURATION, _roll_deg  # noqa: E402
+
+from hybrid.grid_convergence import richardson  # noqa: E402
+from hybrid.sweep import RunSpec, SweepError, done, run_sweep  # noqa: E402
+
+ROOT = Path(__file__).parents[1]
+# per filling: (rad/s, what the production-grid curve has there); the sweep's frequencies nearest
+# its peaks and troughs (190 x 130: 18 % peaks 0.379, 0.594, trough 0.434; 37 % peaks 0.431,
+# 0.725, trough 0.603; 56 % peaks 0.444, 0.821, trough 0.671) and one between
+POINTS = {0.18: ((0.39, "peak"), (0.45, "trough"), (0.51, "between"), (0.60, "peak")),
+          0.37: ((0.42, "peak"), (0.51, "between"), (0.60, "trough"), (0.72, "peak")),
+          0.56: ((0.45, "peak"), (0.54, "between"), (0.66, "trough"), (0.81, "peak"))}
+PEAK_TOL = 0.02                 # of the converged estimate
+TROUGH_TOL = 0.02               # deg/m
+FORCED = (0.18, 0.57, 30)       # filling, rad/s, periods
+
+
+def grid(s):
+    n0, n1 = (int(v) for v in s.lower().split("x"))
+    return n0, n1
+
+
+def coupled_specs(grids):
+    return [RunSpec(w, "vof", fill, 90.0, None, vof_cells=tuple(g), max_duration=MAX_DURATION, start="periodic")
+            for g in grids for fill, pts in POINTS.items() for w, _ in pts]
+
+
+def forced_run(case_path, cells, out):
+    """The aft tank's section under the ship's frequency-domain motion: harmonic amplitudes of the
+    roll moment (N m), the sway force (N) and the port-wall elevation (m) over the last 5 periods,
+    and their change from the 5 before. Cached as OUT/forced_<cells>.json."""
+    path = Path(out) / f"forced_{cells[0]}x{cells[1]}.json"
+    if path.exists():
+        return json.loads(path.read_text())
+    from hybrid.case import load_case
+    from hybrid.rao import Setup, harmonic_fit, periodic_start
+    from hybrid.ship import ShipState
+    from hybrid.tanks import build_tanks
+
+    fill, omega, periods = FORCED
+    case = load_case(case_path)
+    setup = Setup.build(case, fill=fill, model="vof", vof_cells=cells)
+    tank = build_tanks(case, fill, "vof", cells=cells)[0]
+    T = 2 * math.pi / omega
+    dt = setup.time_step(omega)
+    x, _ = periodic_start(setup, [tank], omega, case.simulation.wave_amplitude, 90.0, dt)
+    n = int(round(periods * T / dt))
+    rows = []
+    c0 = time.process_time()
+    for k in range(n):
+        load = tank.advance(dt, ShipState.harmonic(omega, x, k * dt), ShipState.harmonic(omega, x, (k + 1) * dt))
+        rows.append(((k + 1) * dt, load[3], load[1], tank.probes()["eta_port_m"]))
+    cpu = time.process_time() - c0
+    h = np.array(rows)
+    t = h[:, 0]
+    last = t > t[-1] - 5 * T + 1e-9
+    prev = (t > t[-1] - 10 * T + 1e-9) & ~last
+    res = {"cells": list(cells), "fill": fill, "omega_rad_s": omega, "duration_s": float(t[-1]), "cpu_s": cpu,
+           "substeps": tank.tank.steps}
+    for j, name in ((1, "roll_moment_Nm"), (2, "sway_force_N"), (3, "eta_port_m")):
+        a, b = abs(harmonic_fit(t[last], h[last, j], omega)), abs(harmonic_fit(t[prev], h[prev, j], omega))
+        res[name], res[name + "_change"] = float(a), float(abs(a - b) / a)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(res))
+    return res
+
+
+def study(values, grids, tol):
+    """Richardson on the three finest grids that have a value; None if fewer than three."""
+    have = [(g, v) for g, v in zip(grids, values) if v is not None]
+    if len(have) < 3:
+        return None
+    (_, f), (_, m), (_, c) = have[-1], have[-2], have[-3]
+    return richardson(f, m, c, 2.0, floor=tol)
+
+
+def coupled_table(grids, run_dir):
+    """Rows (fill, omega, kind, per-grid roll deg/m and settled flags, Richardson) of what is on disk."""
+    rows = []
+    for fill, pts in POINTS.items():
+        for w, kind in pts:
+            vals, settled = [], []
+            for g in grids:
+                r = done(run_dir, RunSpec(w, "vof", fill, 90.0, None, vof_cells=tuple(g), max_duration=MAX_DURATION,
+                                          start="periodic"))
+                vals.append(None if r is None else float(_roll_deg(r)))
+                settled.append(None if r is None else bool(r["settled"]))
+            # the runs settle to 1 % of the roll window to window: differences below that are noise
+            floor = 0.01 * max((v for v in vals if v is not None), default=0.0)
+            rows.append((fill, w, kind, vals, settled, study(vals, grids, floor)))
+    return rows
+
+
+def within(kind, value, est):
+    if kind == "peak":
+        return abs(value - est) <= PEAK_TOL * abs(est)
+    if kind == "trough":
+        return abs(value - est) <= TROUGH_TOL
+    return True
+
+
+def default_grid(rows, grids):
+    """The coarsest grid whose every peak and trough is within the tolerances of the converged
+    estimate (None where a row has no estimate)."""
+    for gi, g in enumerate(grids):
+        ok = True
+        for fill, w, kind, vals, settled, est in rows:
+            if kind == "between":
+                continue
+            if est is None or vals[gi] is None or not within(kind, vals[gi], est.extrapolated):
+                ok = False
+                break
+        if ok:
+            return g
+    return None
+
+
+def markdown(rows, forced, grids, chosen, costs):
+    names = [f"{g[0]} x {g[1]}" for g in grids]
+    out = ["| fill | omega (rad/s) | where | " + " | ".join(names) + " | order | converged (GCI) | "
+           + " | ".join(f"error {n}" for n in names) + " |",
+           "|---|---|---|" + "---:|" * (2 * len(grids) + 2)]
+    for fill, w, kind, vals, settled, est in rows:
+        cells = [("-" if v is None else f"{v:.3f}" + ("" if s else "*")) for v, s in zip(vals, settled)]
+        if est is None:
+            tail = ["-", "-"] + ["-"] * len(grids)
+        else:
+            order = f"{est.order:.2f}" if math.isfinite(est.order) else est.kind
+            errs = []
+            for v in vals:
+                if v is None:
+                    errs.append("-")
+                elif kind == "trough":
+                    errs.append(f"{v - est.extrapolated:+.3f} deg/m")
+                else:
+                    errs.append(f"{100 * (v - est.extrapolated) / est.extrapolated:+.1f} %")
+            tail = [order, f"{est.extrapolated:.3f} (+-{est.uncertainty:.3f})"] + errs
+        out.append(f"| {100 * fill:.0f} % | {w:.2f} | {kind} | " + " | ".join(cells + tail) + " |")
+    out.append("")
+    out.append("Roll RAO in deg/m, 1 m beam waves; * a run that had not settled to 1 % in 800 s (its last "
+               "window). Order and converged value from the three finest grids (Richardson; GCI with "
+               "factor 1.25 where the observed order is in [0.5, 4], else the first order with factor 3).")
+    if forced:
+        out += ["", "Forced motion, one section (aft tank, 18 %, the ship's frequency-domain motion at 0.57 rad/s, "
+                "no coupling):", "",
+                "| quantity | " + " | ".join(names) + " | order | converged (GCI) |",
+                "|---|" + "---:|" * (len(grids) + 2)]
+        for key, label, scale in (("roll_moment_Nm", "roll moment (MN m)", 1e-6),
+                                  ("sway_force_N", "sway force (MN)", 1e-6),
+                                  ("eta_port_m", "port wall elevation (m)", 1.0)):
+            vals = [None if f is None else f[key] * scale for f in forced]
+            est = study(vals, grids, 0.0)
+            cells = ["-" if v is None else f"{v:.4g}" for v in vals]
+            tail = ["-", "-"] if est is None else [
+                f"{est.order:.2f}" if math.isfinite(est.order) else est.kind,
+                f"{est.extrapolated:.4g} (+-{est.uncertainty:.2g})"]
+            out.append(f"| {label} | " + " | ".join(cells + tail) + " |")
+    out.append("")
+    for g, (n, cpu, sim) in zip(names, costs):
+        if n:
+            out.append(f"- {g}: {n} coupled runs, {sim:.0f} s simulated, {cpu:.0f} s of CPU "
+                       f"({cpu / max(sim, 1e-9):.3f} s per simulated s)")
+    out.append("")
+    out.append("Default grid (coarsest with every peak within 2 % and every trough within 0.02 deg/m of the "
+               f"converged estimate): {'not determined' if chosen is None else f'{chosen[0]} x {chosen[1]}'}")
+    return "\n".join(out) + "\n"
+
+
+def plot(png, rows, grids):
+    from hybrid.plots import plt
+
+    fig, axes = plt.subplots(1, len(POINTS), figsize=(4.4 * len(POINTS), 3.6))
+    h = np.array([1.0 / g[0] for g in grids])
+    for ax, fill in zip(axes, POINTS):
+        for i, (f, w, kind, vals, settled, est) in enumerate([r for r in rows if r[0] == fill]):
+            pts = [(hh, v, s) for hh, v, s in zip(h, vals, settled) if v is not None]
+            if not pts:
+                continue
+            line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], "-", lw=1, label=f"{w:.2f} rad/s ({kind})")
+            for hh, v, s in pts:
+                ax.plot(hh, v, "o", ms=5, mec=line.get_color(), mfc=line.get_color() if s else "none")
+            if est is not None:
+                ax.errorbar([0.0], [est.extrapolated], yerr=[est.uncertainty], fmt="s", ms=4, color=line.get_color(),
+                            capsize=3)
+        ax.set_xlim(left=-0.003)
+        ax.set_xlabel("1 / cells across the breadth")
+        ax.set_title(f"filling {100 * fill:.0f} %", fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("roll RAO (deg/m)")
+    fig.suptitle("FPSO VOF sections: roll RAO against the grid; squares: Richardson's estimate and its GCI "
+                 "(open circles: not settled)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    print(png)
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--case", default=str(ROOT / "cases" / "fpso.toml"))
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--grids", type=grid, nargs="+", default=[(24, 17), (48, 34), (96, 68), (192, 136)])
+    p.add_argument("--out", default=str(ROOT / "results" / "grid"))
+    p.add_argument("--report", action="store_true", help="only report what is on disk")
+    p.add_argument("--no-forced", action="store_true", help="skip the forced-motion section")
+    p.add_argument("--md", help="write the tables as markdown to this file")
+    p.add_argument("--plot", help="write this PNG")
+    a = p.parse_args()
+    grids = a.grids
+    run_dir = Path(a.out) / "runs"
+    if not a.report:
+        if not a.no_forced:
+            for g in grids:
+                r = forced_run(a.case, g, a.out)
+                print(f"forced {g[0]} x {g[1]}: {r['duration_s']:.0f} s in {r['cpu_s']:.0f} s CPU, roll moment "
+                      f"{r['roll_moment_Nm'] / 1e6:.4g} MN m (change {100 * r['roll_moment_Nm_change']:.2f} %)",
+                      flush=True)
+        t0 = time.perf_counter()
+        try:
+            run_sweep(a.case, coupled_specs(grids), a.out, jobs=a.jobs, desc="grid study")
+        except SweepError as e:
+            print(e)
+        print(f"this invocation: {time.perf_counter() - t0:.0f} s wall")
+    rows = coupled_table(grids, run_dir)
+    forced = []
+    for g in grids:
+        f = Path(a.out) / f"forced_{g[0]}x{g[1]}.json"
+        forced.append(json.loads(f.read_text()) if f.exists() else None)
+    costs = []
+    for g in grids:
+        recs = [done(run_dir, s) for s in coupled_specs([g])]
+        recs = [r for r in recs if r is not None]
+        costs.append((len(recs), sum(r.get("cpu_time_s", r["wall_time_s"]) for r in recs),
+                      sum(r["duration_s"] for r in recs)))
+    chosen = default_grid(rows, grids)
+    md = markdown(rows, forced if any(forced) else None, grids, chosen, costs)
+    print(md)
+    if a.md:
+        Path(a.md).write_text(md)
+    if a.plot:
+        plot(a.plot, rows, grids)
+
+
+if __name__ == "__main__":
+    main()
