@@ -194,6 +194,10 @@ def report_against(specs, run_dir, other_dir, other_start):
         pairs = [(s, a, b) for s, a, b in pairs if a is not None and b is not None]
         if not pairs:
             continue
+        for s, a, b in pairs:
+            print(f"{100 * fill:3.0f} % {s.omega:5.2f} rad/s: {a['duration_s']:4.0f} s simulated against "
+                  f"{b['duration_s']:4.0f} s, roll {_roll_deg(a):.3f} against {_roll_deg(b):.3f} deg/m"
+                  f"{'' if a['settled'] else ' (not settled)'}{'' if b['settled'] else ' (other not settled)'}")
         peak = max(_roll_deg(b) for _, _, b in pairs)
         both = [(s, a, b) for s, a, b in pairs if a["settled"] and b["settled"]]
         diffs = [abs(_roll_deg(a) - _roll_deg(b)) / peak for _, a, b in both]

@@ -52,9 +52,12 @@ def grid(s):
     return n0, n1
 
 
+def coupled_spec(omega, fill, cells):
+    return RunSpec(omega, "vof", fill, 90.0, None, vof_cells=tuple(cells), max_duration=MAX_DURATION, start="periodic")
+
+
 def coupled_specs(grids):
-    return [RunSpec(w, "vof", fill, 90.0, None, vof_cells=tuple(g), max_duration=MAX_DURATION, start="periodic")
-            for g in grids for fill, pts in POINTS.items() for w, _ in pts]
+    return [coupled_spec(w, fill, g) for g in grids for fill, pts in POINTS.items() for w, _ in pts]
 
 
 def forced_run(case_path, cells, out):
@@ -113,8 +116,7 @@ def coupled_table(grids, run_dir):
         for w, kind in pts:
             vals, settled = [], []
             for g in grids:
-                r = done(run_dir, RunSpec(w, "vof", fill, 90.0, None, vof_cells=tuple(g), max_duration=MAX_DURATION,
-                                          start="periodic"))
+                r = done(run_dir, coupled_spec(w, fill, g))
                 vals.append(None if r is None else float(_roll_deg(r)))
                 settled.append(None if r is None else bool(r["settled"]))
             # the runs settle to 1 % of the roll window to window: differences below that are noise

@@ -386,10 +386,9 @@ def build_parser():
             q.add_argument("--tank-damping", type=float, help="damping ratio of the linear sloshing modes")
         q.add_argument("--out", help="output path")
         q.add_argument("--quiet", action="store_true")
-        if damping:
-            q.add_argument("--start", choices=("rest", "periodic"), default="rest",
-                           help="time domain: from rest with the wave ramped up (default), or on the linear "
-                                "frequency-domain solution (ship, radiation memory, tanks) with the full wave")
+        q.add_argument("--start", choices=("rest", "periodic"), default="rest",
+                       help="time domain: from rest with the wave ramped up (default), or on the linear "
+                            "frequency-domain solution (ship, radiation memory, tanks) with the full wave")
 
     u = sub.add_parser("run", help="one regular-wave run of the ship with its tanks (HDF5)")
     u.add_argument("case")

@@ -24,10 +24,6 @@ class Richardson:
     uncertainty: float           # GCI of the finest grid, in the units of the values
     kind: str                    # "monotone", "oscillatory", "order out of range", "converged"
 
-    def error(self, value):
-        """How far a grid's value is from the converged estimate (units of the values)."""
-        return value - self.extrapolated
-
 
 def richardson(fine, medium, coarse, ratio=2.0, *, formal_order=1.0, p_min=0.5, p_max=4.0, floor=0.0):
     """Richardson's estimate from three grids refined by `ratio` each time. floor: a difference

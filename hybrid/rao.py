@@ -149,7 +149,7 @@ def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, dampi
         for tk in tanks:
             tk.linear_damping_ratio = damping_ratio
     else:
-        lin = [tk for tk in tanks if setup.model == "linear"]
+        lin = tanks if setup.model == "linear" else []
     x = amplitude * frequency.response(setup.ship, [omega], heading_deg, lin)[0]
     for tk in tanks:
         tk.start_periodic(omega, x)

@@ -219,7 +219,8 @@ def test_a_run_started_on_the_frequency_domain_solution_is_periodic_at_once(coar
     """Linear tanks at 18 %, 0.4 and 0.57 rad/s (the coupled peaks): started on the frequency-domain
     solution (ship motion, radiation memory of its past, tank modes) the first 5-period window is
     the frequency domain's within 0.5 % of the roll peak and the run settles in its first check
-    (two windows); from rest the first window after the ramp is off by more than 2 % (4.7 and 16 %; the warm start 0.07 and 0.06 %)."""
+    (two windows); from rest the first window after the ramp is off by more than 2 % (measured
+    4.7 and 16 %; the warm start 0.07 and 0.06 %)."""
     from hybrid.rao import harmonic_fit
 
     case, db = coarse_fpso
