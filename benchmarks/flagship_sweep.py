@@ -1,7 +1,9 @@
 """The flagship sweep (issue 5): the FPSO's roll RAO in beam seas with VOF tank sections at the
-production grid, 3 fillings x 30 frequencies, on --jobs processes, and where its time goes.
+case's grid (`vof_cells`, the default the grid study chose; --cells for another), 3 fillings x
+30 frequencies, each run started on the frequency-domain solution (--start rest: from rest), on
+--jobs processes, and where its time goes.
 
-    python benchmarks/flagship_sweep.py [--jobs 2] [--cells 190 130] [--out results/flagship]
+    python benchmarks/flagship_sweep.py [--jobs 2] [--cells N0 N1] [--out results/flagship]
                                         [--limit N] [--part K/N] [--report] [--multisine]
                                         [--plot PNG] [--start rest|periodic]
 
@@ -127,6 +129,14 @@ def plot(png, case_path, ms_specs, specs, run_dir, cells):
     print(png)
 
 
+def _children_cpu():
+    """CPU seconds of this process and of its finished child processes (the sweep's workers)."""
+    import resource
+
+    own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
 def _cost(r):
     """A run's cost from its record: CPU seconds (wall where the record predates them) and the parts."""
     cpu = r.get("cpu_time_s", r["wall_time_s"])
@@ -154,9 +164,10 @@ def report(specs, run_dir, jobs):
         return
     cpu = sum(_cost(r)[0] for _, r in fin)
     sim = sum(r["duration_s"] for _, r in fin)
+    unsettled = sum(not r["settled"] for _, r in fin)
     print(f"\n{len(fin)} of {len(specs)} runs finished: {sim:.0f} s simulated in {cpu:.0f} s of run CPU time "
           f"({cpu / sim:.3f} s per simulated s, {cpu / len(fin):.0f} s a run); on {jobs} processes "
-          f"{cpu / jobs / 3600:.2f} h")
+          f"{cpu / jobs / 3600:.2f} h; {unsettled} runs not settled in {MAX_DURATION:.0f} s")
     timed = [r for _, r in fin if r.get("time_tanks_s") is not None]
     if timed:
         wall = sum(r["wall_time_s"] for r in timed)
@@ -180,6 +191,43 @@ def report(specs, run_dir, jobs):
     else:
         print(f"the whole sweep: {cpu / jobs / 3600:.2f} h on {jobs} processes ({cpu / jobs / 600:.1f}x the "
               f"10-minute target)")
+
+
+def report_converged(specs, run_dir, case_path):
+    """The sweep's roll at the grid study's points against their grid-converged estimates
+    (cases/<case>.grid_study.json, benchmarks/grid_convergence.py --summary)."""
+    from hybrid.case import load_case
+    from hybrid.grid_convergence import load_study
+
+    case = load_case(case_path)
+    study = load_study(case.grid_study_path)
+    if study is None:
+        print(f"\nno grid study at {case.grid_study_path}: run benchmarks/grid_convergence.py --summary")
+        return
+    runs = {(s.fill, round(s.omega, 4)): done(run_dir, s) for s in specs}
+    print(f"\nagainst the grid-converged roll ({case.grid_study_path.name}; peaks within "
+          f"{100 * study['peak_tolerance']:.0f} %, troughs within {study['trough_tolerance_deg_per_m']:g} deg/m):")
+    worst = {"peak": 0.0, "trough": 0.0}
+    missing = 0
+    for pt in study["points"]:
+        r = runs.get((pt["fill"], round(pt["omega_rad_s"], 4)))
+        est = pt["converged_deg_per_m"]
+        if r is None or est is None:
+            missing += 1
+            continue
+        v = _roll_deg(r)
+        if pt["kind"] == "trough":
+            err, text = abs(v - est), f"{v - est:+.3f} deg/m"
+        else:
+            err, text = abs(v - est) / est, f"{100 * (v - est) / est:+.1f} %"
+        if pt["kind"] in worst:
+            worst[pt["kind"]] = max(worst[pt["kind"]], err)
+        print(f"{100 * pt['fill']:3.0f} % {pt['omega_rad_s']:5.2f} rad/s {pt['kind']:8s}: {v:.3f} deg/m"
+              f"{'' if r['settled'] else ' (not settled)'} against {est:.3f} +- {pt['uncertainty_deg_per_m']:.3f}: {text}")
+    ok = worst["peak"] <= study["peak_tolerance"] and worst["trough"] <= study["trough_tolerance_deg_per_m"]
+    print(f"largest error: peaks {100 * worst['peak']:.1f} %, troughs {worst['trough']:.3f} deg/m: "
+          f"{'within' if ok else 'NOT within'} the tolerances" + (f" ({missing} points without a run or an "
+                                                                 f"estimate)" if missing else ""))
 
 
 def report_against(specs, run_dir, other_dir, other_start):
@@ -215,14 +263,14 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--case", default=str(ROOT / "cases" / "fpso.toml"))
     p.add_argument("--jobs", type=int, default=2)
-    p.add_argument("--cells", type=int, nargs=2, default=(190, 130))
+    p.add_argument("--cells", type=int, nargs=2, help="VOF section grid (default: the case's vof_cells)")
     p.add_argument("--out", default=str(ROOT / "results" / "flagship"))
     p.add_argument("--limit", type=int, default=None, help="run at most this many of the unfinished runs")
     p.add_argument("--part", default="0/1", help="K/N: run only the runs K, K + N, K + 2N, ... (0-based)")
     p.add_argument("--report", action="store_true", help="only report the runs on disk")
     p.add_argument("--multisine", action="store_true", help="one periodic white-noise run per filling instead")
     p.add_argument("--plot", help="write this PNG of the runs on disk, nothing run")
-    p.add_argument("--start", choices=("rest", "periodic"), default="rest",
+    p.add_argument("--start", choices=("rest", "periodic"), default="periodic",
                    help="regular runs from rest, or on the frequency-domain solution")
     p.add_argument("--against", nargs=2, metavar=("OUT", "START"),
                    help="also compare the runs with another sweep's folder and start (rest | periodic)")
@@ -234,6 +282,9 @@ def main():
         assert 0 <= part < parts
     except (ValueError, AssertionError):
         raise SystemExit(f"--part must be K/N with 0 <= K < N (got {a.part!r})")
+    if a.cells is None:
+        from hybrid.case import load_case
+        a.cells = tuple(load_case(a.case).tank_model.vof_cells)
     specs = specs_in_order(a.cells, a.start)
     ms_specs = multisine_specs(a.cells)
     run_dir = Path(a.out) / "runs"
@@ -244,12 +295,15 @@ def main():
         if a.limit is not None:
             todo = todo[:a.limit]
         t0 = time.perf_counter()
+        c0 = _children_cpu()
         try:
             run_sweep(a.case, todo, a.out, jobs=a.jobs, desc="flagship sweep")
         except SweepError as e:            # the finished runs are still worth reporting
             print(e)
-        print(f"this invocation: {len(todo)} runs in {time.perf_counter() - t0:.0f} s wall on {a.jobs} processes")
+        print(f"this invocation: {len(todo)} runs, {time.perf_counter() - t0:.0f} s wall on {a.jobs} processes, "
+              f"{_children_cpu() - c0:.0f} s CPU (this process and its workers)")
     report(specs, run_dir, a.jobs)
+    report_converged(specs, run_dir, a.case)
     if a.against:
         report_against(specs, run_dir, Path(a.against[0]) / "runs", a.against[1])
     report_multisine(ms_specs, specs, run_dir, a.jobs)

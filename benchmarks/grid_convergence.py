@@ -3,6 +3,7 @@ each grid is from the grid-converged value.
 
     python benchmarks/grid_convergence.py [--jobs 2] [--grids 24x17 48x34 96x68 192x136]
                                           [--out results/grid] [--report] [--md FILE] [--plot PNG]
+                                          [--summary [JSON]]
 
 Two parts, on grids each twice as fine as the last:
   coupled: the roll RAO in 1 m beam waves with both tanks as VOF sections, at each filling on the
@@ -16,7 +17,10 @@ Two parts, on grids each twice as fine as the last:
 For every quantity, the three finest grids give the observed order, Richardson's estimate of the
 grid-converged value and its uncertainty (hybrid.grid_convergence: GCI). The default grid then
 follows: the coarsest whose peaks are within 2 % of the converged estimate and whose troughs are
-within 0.02 deg/m of it. --md writes the tables as markdown (docs/validation.md takes them in).
+within 0.02 deg/m of it. --md writes the tables as markdown (docs/validation.md takes them in);
+--summary writes the points, the estimates and the chosen grid as JSON (default: next to the
+case, cases/fpso.grid_study.json, which `hybrid compare` and the flagship sweep read to say how
+far their grid is from the converged roll).
 """
 from __future__ import annotations
 
@@ -32,7 +36,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).parent))
 from flagship_sweep import MAX_DURATION, _roll_deg  # noqa: E402
 
-from hybrid.grid_convergence import richardson  # noqa: E402
+from hybrid.grid_convergence import grid_errors, richardson  # noqa: E402
 from hybrid.sweep import RunSpec, SweepError, done, run_sweep  # noqa: E402
 
 ROOT = Path(__file__).parents[1]
@@ -200,6 +204,30 @@ def markdown(rows, forced, grids, chosen, costs):
     return "\n".join(out) + "\n"
 
 
+def summary(rows, grids, chosen, md):
+    """The study as data: per point the roll on each grid and the converged estimate; per grid its
+    largest peak and trough errors; md: the tables as markdown (docs/make_validation.py puts them
+    in docs/validation.md)."""
+    points = []
+    for fill, w, kind, vals, settled, est in rows:
+        points.append({"fill": fill, "omega_rad_s": w, "kind": kind,
+                       "roll_deg_per_m": {f"{g[0]}x{g[1]}": v for g, v in zip(grids, vals) if v is not None},
+                       "settled": {f"{g[0]}x{g[1]}": s for g, s in zip(grids, settled) if s is not None},
+                       "converged_deg_per_m": None if est is None else est.extrapolated,
+                       "uncertainty_deg_per_m": None if est is None else est.uncertainty,
+                       "observed_order": None if est is None or not math.isfinite(est.order) else est.order,
+                       "convergence": None if est is None else est.kind})
+    errors = {}
+    for g in grids:
+        peak, trough = grid_errors(points, g)
+        errors[f"{g[0]}x{g[1]}"] = {"peak_error": peak, "trough_error_deg_per_m": trough}
+    return {"what": "roll RAO of the FPSO's VOF sections in 1 m beam waves against the grid "
+                    "(benchmarks/grid_convergence.py)",
+            "grids": [list(g) for g in grids], "peak_tolerance": PEAK_TOL, "trough_tolerance_deg_per_m": TROUGH_TOL,
+            "default": None if chosen is None else list(chosen), "points": points, "errors": errors,
+            "markdown": md}
+
+
 def plot(png, rows, grids):
     from hybrid.plots import plt
 
@@ -239,6 +267,7 @@ def main():
     p.add_argument("--no-forced", action="store_true", help="skip the forced-motion section")
     p.add_argument("--md", help="write the tables as markdown to this file")
     p.add_argument("--plot", help="write this PNG")
+    p.add_argument("--summary", nargs="?", const="", help="write the study as JSON (default: next to the case)")
     a = p.parse_args()
     grids = a.grids
     run_dir = Path(a.out) / "runs"
@@ -273,6 +302,12 @@ def main():
         Path(a.md).write_text(md)
     if a.plot:
         plot(a.plot, rows, grids)
+    if a.summary is not None:
+        from hybrid.case import load_case
+
+        path = Path(a.summary) if a.summary else load_case(a.case).grid_study_path
+        path.write_text(json.dumps(summary(rows, grids, chosen, md), indent=1) + "\n")
+        print(path)
 
 
 if __name__ == "__main__":

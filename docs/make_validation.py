@@ -7,7 +7,9 @@ Runs (cached where the project caches: the BEM database, the sweeps' per-run fil
   2. the VOF tank against linear theory: free decay, forced sway and roll, volume;
   3. the time domain against the frequency domain, without tanks and with linear tanks;
   4. hybrid compare on the FPSO (--quick grids unless --full), the four ways per filling;
-  5. seed 002's Table I.
+  5. seed 002's Table I;
+and takes in, without running it, the VOF grid study that benchmarks/grid_convergence.py
+--summary wrote next to the case (cases/fpso.grid_study.json) with its figure.
 """
 from __future__ import annotations
 
@@ -165,6 +167,25 @@ def amplitude_section(case, jobs, cells=(24, 17)):
     return lines
 
 
+def grid_study_section(case):
+    """The grid study's tables as benchmarks/grid_convergence.py printed them, and its choice."""
+    from hybrid.grid_convergence import load_study
+
+    study = load_study(case.grid_study_path)
+    if study is None:
+        return (f"(no grid study: run `python benchmarks/grid_convergence.py --jobs 2 --summary "
+                f"--plot docs/figures/grid_convergence.png`, which writes {case.grid_study_path.name})")
+    cells = tuple(case.tank_model.vof_cells)
+    chosen = study.get("default")
+    lines = [study["markdown"].rstrip(), ""]
+    if chosen and tuple(chosen) == cells:
+        lines.append(f"The case's `vof_cells` is {cells[0]} x {cells[1]}: the grid the study chose.")
+    else:
+        lines.append(f"The case's `vof_cells` is {cells[0]} x {cells[1]}; the study chose "
+                     + (f"{chosen[0]} x {chosen[1]}." if chosen else "none (no grid met the tolerances)."))
+    return "\n".join(lines)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--full", action="store_true", help="hybrid compare on the production grids")
@@ -210,6 +231,7 @@ def main():
                        ("TABLE_ONE", table_one)):
         text = text.replace("{{" + key + "}}", "\n".join(lines))
     text = text.replace("{{GRIDS}}", "production grids (--full)" if a.full else "the --quick grids")
+    text = text.replace("{{GRID_STUDY}}", grid_study_section(case))
     figs = "\n".join(f"![{Path(p).stem}](figures/{Path(p).name})" for p in pngs)
     text = text.replace("{{COMPARE_FIGURES}}", figs)
     text = text.replace("{{WALL}}", f"{time.time() - t0:.0f}").replace("{{JOBS}}", str(a.jobs))

@@ -213,6 +213,11 @@ class Case:
     def bem_path(self):
         return self.path.with_name(self.path.stem + ".bem.h5")
 
+    @property
+    def grid_study_path(self):
+        """The VOF grid study's summary (benchmarks/grid_convergence.py --summary), next to the case."""
+        return self.path.with_name(self.path.stem + ".grid_study.json")
+
 
 def _frequencies(t):
     """omega from a list, or from ranges {start, stop, n}, merged, sorted, unique."""

@@ -252,6 +252,14 @@ def cmd_compare(args):
     if unsettled:
         print("* from runs that did not settle within their longest duration: the amplitude of the last "
               "Fourier window of a run still beating")
+    if "beam" in (args.seas or ("beam",)):
+        from .compare import QUICK
+        from .grid_convergence import grid_note, load_study
+
+        cells = QUICK["cells"] if args.quick else case.tank_model.vof_cells
+        note = grid_note(load_study(case.grid_study_path), cells)
+        if note:
+            print(f"{note} (roll, beam seas; {case.grid_study_path.name})")
     for p in pngs:
         print(p)
     print(out / "curves.csv")

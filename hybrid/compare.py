@@ -30,13 +30,16 @@ WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF", "TD VOF multisine")
 # not settle to 1 % (reported), and it is where the time goes;
 # "multisine": (spacing, lowest, highest) rad/s of the one-run VOF curve's harmonics per seas;
 # "multisine_seeds": how many random-phase realisations its curve averages (at 18 % one
-# realisation's roll below 0.6 rad/s scatters by up to 25 % of the peak between seeds, 48 x 34)
+# realisation's roll below 0.6 rad/s scatters by up to 25 % of the peak between seeds, 48 x 34);
+# "vof_start": how the VOF runs start: on the frequency-domain solution (hybrid.rao.periodic_start:
+# over the 90-run flagship sweep 37 % fewer simulated seconds than from rest, the roll within
+# 0.7 % of the peak, benchmarks/README.md)
 QUICK = {"beam": np.round(np.linspace(0.30, 1.00, 11), 4), "head": np.round(np.linspace(0.30, 0.80, 6), 4),
          "vof_beam": (0.37, 0.44, 0.51, 0.58, 0.72, 0.86), "vof_head": (0.4, 0.6), "cells": (24, 17),
-         "vof_max_duration": 500.0, "multisine": {"beam": (0.03, 0.30, 1.02), "head": (0.03, 0.30, 0.81)}}
+         "vof_max_duration": 500.0, "vof_start": "periodic", "multisine": {"beam": (0.03, 0.30, 1.02), "head": (0.03, 0.30, 0.81)}}
 FULL = {"beam": np.round(np.linspace(0.30, 1.20, 31), 4), "head": np.round(np.linspace(0.30, 1.00, 15), 4),
         "vof_beam": np.round(np.linspace(0.30, 1.00, 11), 4), "vof_head": (0.35, 0.45, 0.6, 0.75),
-        "cells": None, "vof_max_duration": 800.0,
+        "cells": None, "vof_max_duration": 800.0, "vof_start": "periodic",
         "multisine": {"beam": (0.025, 0.30, 1.20), "head": (0.025, 0.30, 1.00)}, "multisine_seeds": 3}
 HEADINGS = (("beam", 90.0, 3, "roll"), ("head", 180.0, 4, "pitch"))
 
@@ -61,7 +64,7 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
             linear = Setup.build(case, fill=fill, model="linear")
             specs += [RunSpec(float(w), "linear", fill, heading, amplitude) for w in grid[name]]
             specs += [RunSpec(float(w), "vof", fill, heading, amplitude, vof_cells=tuple(cells),
-                              max_duration=grid.get("vof_max_duration"))
+                              max_duration=grid.get("vof_max_duration"), start=grid.get("vof_start", "rest"))
                       for w in grid.get(f"vof_{name}", grid[name])]
             if name in grid.get("multisine", {}):
                 specs += [MultisineSpec.on_grid(*grid["multisine"][name], linear.ship.database.omega, model="vof",

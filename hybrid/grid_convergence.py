@@ -12,8 +12,10 @@ estimates): the answer then says which it did.
 """
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 
 @dataclass(frozen=True)
@@ -49,3 +51,44 @@ def richardson(fine, medium, coarse, ratio=2.0, *, formal_order=1.0, p_min=0.5, 
         kind = "oscillatory" if q <= 0 else "order out of range"
     gain = ratio**p_used - 1.0
     return Richardson(p, p_used, fine - e21 / gain, safety * abs(e21) / gain, kind)
+
+
+def grid_errors(points, cells):
+    """(largest peak error relative to the converged estimate, largest trough error in deg/m) of the
+    grid `cells` over a grid study's points (the summary's "points"); None where the study did not
+    run that grid or has no estimate."""
+    key = f"{cells[0]}x{cells[1]}"
+    peak = trough = None
+    for pt in points:
+        v, est = pt["roll_deg_per_m"].get(key), pt.get("converged_deg_per_m")
+        if v is None or est is None:
+            continue
+        if pt["kind"] == "peak":
+            peak = max(peak or 0.0, abs(v - est) / abs(est))
+        elif pt["kind"] == "trough":
+            trough = max(trough or 0.0, abs(v - est))
+    return peak, trough
+
+
+def load_study(path):
+    """A grid study's summary (dict) or None if there is none at path."""
+    path = Path(path)
+    return json.loads(path.read_text()) if path.exists() else None
+
+
+def grid_note(study, cells):
+    """One line: how far the grid `cells` is from the study's grid-converged roll, or None."""
+    if study is None:
+        return None
+    peak, trough = grid_errors(study["points"], cells)
+    chosen = study.get("default")
+    tail = f"; the converged grid chosen from it: {chosen[0]} x {chosen[1]}" if chosen else ""
+    if peak is None and trough is None:
+        return f"VOF sections {cells[0]} x {cells[1]}: not in the grid study{tail}"
+    parts = []
+    if peak is not None:
+        parts.append(f"peaks up to {100 * peak:.1f} %")
+    if trough is not None:
+        parts.append(f"troughs up to {trough:.3f} deg/m")
+    return (f"VOF sections {cells[0]} x {cells[1]}: the grid study puts its roll {' and '.join(parts)} from the "
+            f"grid-converged estimate{tail}")

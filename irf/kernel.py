@@ -15,8 +15,6 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import CubicSpline
-from scipy.special import sici
 
 from .quadrature import filon_transform
 
@@ -84,6 +82,9 @@ def tail_kernel_shape(n, z):
     slowly varying in z: it is evaluated (mpmath) on a logarithmic grid and interpolated,
     so the cost does not grow with the number of times.
     """
+    from scipy.interpolate import CubicSpline      # here: scipy.interpolate is 0.4 s of an import
+    from scipy.special import sici
+
     z = np.asarray(z, dtype=float)
     if abs(n - 2.0) < 1e-12:
         si_, _ = sici(z)
@@ -144,6 +145,8 @@ def retardation_function(omega, damping, t, correction="kim", *, b_at_zero=0.0,
         b_nodes = np.vstack([np.full((1, b.shape[1]), float(b_at_zero)), b])
     # The spline only carries the data's shape between BEM points; the fine grid makes its
     # piecewise-linear image indistinguishable from it.
+    from scipy.interpolate import CubicSpline
+
     spline = CubicSpline(w_nodes, b_nodes, axis=0, bc_type="not-a-knot")
     w_fine = np.linspace(w_nodes[0], cutoff, fine_points)
     w_fine = np.union1d(w_fine, omega)

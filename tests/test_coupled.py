@@ -150,7 +150,7 @@ def test_vof_tanks_stable_and_close_to_linear_at_small_amplitude(coarse_fpso, fi
     for w in (0.4, 0.9):
         result = {}
         for model in ("linear", "vof"):
-            setup = Setup.build(case, fill=fill, model=model, gamma=0.10, damping_ratio=0.0, db=db)
+            setup = Setup.build(case, fill=fill, model=model, gamma=0.10, damping_ratio=0.0, db=db, vof_cells=(48, 34))
             T = 2 * np.pi / w
             wave = RegularWave(amp, w, 90.0, 3 * T).bind(db)
             run = CoupledRun(setup.ship, setup.tanks(), wave, setup.time_step(w))

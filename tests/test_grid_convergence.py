@@ -31,3 +31,24 @@ def test_grids_that_agree_within_the_floor_are_converged():
     assert r.uncertainty == pytest.approx(3 * 0.1995 / 2)     # the coarse step, first order, factor 3
     with pytest.raises(ValueError, match="finite"):
         richardson(float("nan"), 1.0, 1.0)
+
+
+def test_a_grids_errors_and_note_come_from_the_study_points():
+    """A study on a second-order power law: each grid's peak error relative to the limit and its
+    trough error in deg/m, as the note that `hybrid compare` prints gives them."""
+    from hybrid.grid_convergence import grid_errors, grid_note
+
+    peak = lambda n: 2.0 * (1 - (24 / n) ** 2 * 0.08)          # 8 % low on 24, 2 % on 48
+    trough = lambda n: 0.05 + 0.16 * (24 / n) ** 2              # +0.16 deg/m on 24, +0.04 on 48
+    grids = ((24, 17), (48, 34), (96, 68))
+    pts = []
+    for kind, f in (("peak", peak), ("trough", trough)):
+        vals = {f"{a}x{b}": f(a) for a, b in grids}
+        est = richardson(f(96), f(48), f(24)).extrapolated
+        pts.append({"kind": kind, "roll_deg_per_m": vals, "converged_deg_per_m": est})
+    assert pts[0]["converged_deg_per_m"] == pytest.approx(2.0, rel=1e-12)
+    p, t = grid_errors(pts, (48, 34))
+    assert p == pytest.approx(0.02, rel=1e-9) and t == pytest.approx(0.04, rel=1e-9)
+    assert grid_errors(pts, (190, 130)) == (None, None)
+    note = grid_note({"points": pts, "default": [96, 68]}, (24, 17))
+    assert "peaks up to 8.0 %" in note and "troughs up to 0.160 deg/m" in note and "96 x 68" in note

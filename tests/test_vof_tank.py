@@ -364,3 +364,32 @@ def test_a_start_on_the_linear_solution_has_no_free_sloshing():
             assert abs(forced) == pytest.approx(abs(lin), rel=0.03)
             assert free[start] < 0.05 * abs(forced), (free, abs(forced))
     assert free["rest"] > 0.5 * abs(lin), (free, abs(lin))
+
+
+def test_a_coupling_step_of_one_sub_step_returns_the_load_at_its_end():
+    """Forced sway, the coupling step (0.03 s) as long as the tank's own stable sub-step, so each
+    advance() is one sub-step, against the same run held to four sub-steps a step: the wall force
+    at the steps' ends agrees in amplitude and phase. A sub-step's load belongs to its middle;
+    alone in its step it was returned as the end's, half a step late (2.5 deg of phase here, 1.6 %
+    of the FPSO's roll at 56 %); the extrapolation from the step before puts it at the end."""
+    from hybrid.rao import harmonic_fit
+
+    k = np.pi
+    w = 0.6 * np.sqrt(9.81 * k * np.tanh(k * 0.35))
+    amp, dt = 0.002, 0.03
+    motion = lambda t: TankMotion(a_origin=(-amp * w * w * np.sin(w * t), 0.0))
+    fits = []
+    for cap in (None, dt / 4):
+        t = Tank(1.0, 0.7, 0.35, cells=(24, 17), max_substep=cap)
+        rows = []
+        n_steps = int(6 * 2 * np.pi / w / dt)
+        for n in range(n_steps):
+            load = t.advance(dt, motion(n * dt), motion((n + 1) * dt))
+            rows.append((load.t, load.force_x))
+        assert t.steps == (1 if cap is None else 4) * n_steps
+        h = np.array(rows)
+        last = h[:, 0] > h[-1, 0] - 2 * (2 * np.pi / w)
+        fits.append(harmonic_fit(h[last, 0], h[last, 1], w))
+    one, four = fits
+    assert abs(one) == pytest.approx(abs(four), rel=3e-3)
+    assert abs(np.degrees(np.angle(one / four))) < 0.3

@@ -98,3 +98,25 @@ def correct(us, vs, p, ru, rv, h, dx, dy, u, v):
             v[i, g] = vs[i, g] - h * (p[i, g] - p[i, g - 1]) / (dy * rv[i, g])
     _impermeable(u, v)
 
+
+
+@njit(cache=True)
+def cell_fields(c, rho_gas, rho_liquid, mu_gas, mu_liquid, c_old, rho, mu):
+    """The start of a sub-step: c_old = c (the advection overwrites c), the cells' density and
+    dynamic viscosity, both linear in c."""
+    for i in range(c.shape[0]):
+        for j in range(c.shape[1]):
+            x = c[i, j]
+            c_old[i, j] = x
+            rho[i, j] = rho_gas + (rho_liquid - rho_gas) * x
+            mu[i, j] = mu_gas + (mu_liquid - mu_gas) * x
+
+
+@njit(cache=True)
+def mass_fluxes(u, v, flux_x, flux_y, h, dx, dy, rho_gas, rho_liquid, mx, my):
+    """Masses through the faces over the sub-step (kg per metre of span): the gas's on the whole
+    face plus the liquid's excess on the VOF liquid flux."""
+    for a, f, m, w in ((u, flux_x, mx, dy), (v, flux_y, my, dx)):
+        for i in range(a.shape[0]):
+            for j in range(a.shape[1]):
+                m[i, j] = rho_gas * a[i, j] * h * w + (rho_liquid - rho_gas) * f[i, j]

@@ -90,9 +90,8 @@ def body_force_loads(tank, motion):
     return fx, fy, mz
 
 
-def substep_loads(tank, motion, before, h):
-    """Loads over a sub-step of length h, from the momenta before it and the state after it."""
-    after = momenta(tank)
+def substep_loads(tank, motion, before, after, h):
+    """Loads over a sub-step of length h, from the momenta before and after it (momenta())."""
     fx, fy, mz = body_force_loads(tank, motion)
     return Loads(fx - (after[0] - before[0]) / h, fy - (after[1] - before[1]) / h,
                  mz - (after[2] - before[2]) / h, tank.vof.volume(), tank.t - 0.5 * h)

@@ -63,8 +63,6 @@ def transport_momentum(u, v, rho_c, mx, my, dx, dy, rho_min, rho_max, u_out, v_o
     inv = 1.0 / (dx * dy)
     # ---------------- x momentum, control volume around x-face f (1 .. n0 - 1)
     # its x-boundaries at the cell centres i, its y-boundaries at the corners (f, g)
-    cm = np.empty(n0)
-    cp = np.empty(n0)
     gm = np.zeros((n0 + 1, n1 + 1))
     gp = np.zeros((n0 + 1, n1 + 1))
     for f in range(1, n0):
@@ -74,21 +72,26 @@ def transport_momentum(u, v, rho_c, mx, my, dx, dy, rho_min, rho_max, u_out, v_o
             mix = _mixed(rho_c[f - 1, g - 1], rho_c[f, g - 1], rho_c[f - 1, g], rho_c[f, g])
             gp[f, g] = m * _upwind(m, u[f, g - 2] if g >= 2 else 0.0, u[f, g - 1], u[f, g],
                                    u[f, g + 1] if g + 1 < n1 else 0.0, g >= 2, g + 1 < n1, mix)
-    for j in range(n1):
-        for i in range(n0):
+    # the cell-centred boundaries, row by row (C order: a column-by-column pass strides the arrays)
+    cm2 = np.empty((n0, n1))
+    cp2 = np.empty((n0, n1))
+    for i in range(n0):
+        for j in range(n1):
             m = 0.5 * (mx[i, j] + mx[i + 1, j])
-            cm[i] = m
+            cm2[i, j] = m
             # the cells of the two control volumes this face separates (the middle one twice)
             mix = _mixed(rho_c[max(i - 1, 0), j], rho_c[i, j], rho_c[min(i + 1, n0 - 1), j], rho_c[i, j])
-            cp[i] = m * _upwind(m, u[i - 1, j] if i >= 1 else 0.0, u[i, j], u[i + 1, j],
-                                u[i + 2, j] if i + 2 <= n0 else 0.0, i >= 1, i + 2 <= n0, mix)
-        for f in range(1, n0):
+            cp2[i, j] = m * _upwind(m, u[i - 1, j] if i >= 1 else 0.0, u[i, j], u[i + 1, j],
+                                    u[i + 2, j] if i + 2 <= n0 else 0.0, i >= 1, i + 2 <= n0, mix)
+    for f in range(1, n0):
+        for j in range(n1):
             rho0 = 0.5 * (rho_c[f - 1, j] + rho_c[f, j])
-            mom = rho0 * u[f, j] + (cp[f - 1] - cp[f] + gp[f, j] - gp[f, j + 1]) * inv
-            mass = rho0 + (cm[f - 1] - cm[f] + gm[f, j] - gm[f, j + 1]) * inv
+            mom = rho0 * u[f, j] + (cp2[f - 1, j] - cp2[f, j] + gp[f, j] - gp[f, j + 1]) * inv
+            mass = rho0 + (cm2[f - 1, j] - cm2[f, j] + gm[f, j] - gm[f, j + 1]) * inv
             mass = min(max(mass, rho_min), rho_max)
             u_out[f, j] = mom / mass
             ru_out[f, j] = mass
+    for j in range(n1):
         u_out[0, j] = 0.0
         u_out[n0, j] = 0.0
         ru_out[0, j] = rho_c[0, j]
@@ -134,8 +137,16 @@ def viscous_forces(u, v, mu_c, dx, dy, fu, fv, slip):
     n0, n1 = mu_c.shape
     # shear stress at the cell corners (f, g), f in 0..n0, g in 0..n1, each once
     txy = np.empty((n0 + 1, n1 + 1))
+    for f in range(1, n0):              # interior corners: _txy without its wall branches
+        for g in range(1, n1):
+            dudy = (u[f, g] - u[f, g - 1]) / dy
+            dvdx = (v[f, g] - v[f - 1, g]) / dx
+            txy[f, g] = 0.25 * (mu_c[f - 1, g - 1] + mu_c[f, g - 1] + mu_c[f - 1, g] + mu_c[f, g]) * (dudy + dvdx)
     for f in range(n0 + 1):
-        for g in range(n1 + 1):
+        for g in (0, n1):
+            txy[f, g] = _txy(u, v, mu_c, f, g, dx, dy, slip)
+    for f in (0, n0):
+        for g in range(1, n1):
             txy[f, g] = _txy(u, v, mu_c, f, g, dx, dy, slip)
     for f in range(1, n0):
         for j in range(n1):

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
+from numba.typed import List
 
 
 @njit(cache=True)
@@ -106,6 +107,21 @@ def _apply(bx, by, p, out):
 
 
 @njit(cache=True)
+def _apply_dot(bx, by, d, q):
+    """q = -div(b grad d) as _apply, and returns d.q (the sum in the order _dot takes it)."""
+    n0, n1 = d.shape[0] - 2, d.shape[1] - 2
+    s = 0.0
+    for i in range(n0):
+        for j in range(n1):
+            c = d[i + 1, j + 1]
+            x = (bx[i, j] * (c - d[i, j + 1]) + bx[i + 1, j] * (c - d[i + 2, j + 1])
+                 + by[i, j] * (c - d[i + 1, j]) + by[i, j + 1] * (c - d[i + 1, j + 2]))
+            q[i + 1, j + 1] = x
+            s += c * x
+    return s
+
+
+@njit(cache=True)
 def _k_lower(i, colour):
     """Offset of the other colour's lower neighbour in the split storage's row i (1-based): -1
     where this colour's cells are the even j, 0 where they are the odd."""
@@ -167,48 +183,67 @@ def _coarse_inverse(bx, by):
 
 
 @njit(cache=True)
-def _restrict_residual(S, F, E, fc):
-    """The residual f - A e of every cell, summed into its 2 x 2 aggregate's entry of the coarse
-    right-hand side fc (split storage both): cell (i, j = 2k + s) belongs to aggregate
-    (i // 2, k), whose own colour is (i // 2 + k) % 2 and place k // 2."""
+def _residual(S, F, E, R):
+    """R = f - A e in the split storage, each colour's rows with unit stride (as _gs_colour)."""
     n0, m = E.shape[1] - 2, E.shape[2] - 2
     for c in range(2):
-        L, R, D, U, Fc, Ec, O = S[0, c], S[1, c], S[2, c], S[3, c], F[c], E[c], E[1 - c]
+        L, Rt, D, U, Fc, Ec, O, Rc = S[0, c], S[1, c], S[2, c], S[3, c], F[c], E[c], E[1 - c], R[c]
         for i in range(1, n0 + 1):
             lo = _k_lower(i, c)
-            ic = (i - 1) // 2
             for k in range(1, m + 1):
                 e = Ec[i, k]
-                ae = (L[i, k] * (e - O[i - 1, k]) + R[i, k] * (e - O[i + 1, k])
-                      + D[i, k] * (e - O[i, k + lo]) + U[i, k] * (e - O[i, k + lo + 1]))
-                kc = k - 1
-                fc[(ic + kc) % 2, ic + 1, kc // 2 + 1] += Fc[i, k] - ae
+                Rc[i, k] = Fc[i, k] - (L[i, k] * (e - O[i - 1, k]) + Rt[i, k] * (e - O[i + 1, k])
+                                       + D[i, k] * (e - O[i, k + lo]) + U[i, k] * (e - O[i, k + lo + 1]))
 
 
 @njit(cache=True)
-def _prolong(E, ec, over):
-    """e += over e_c of the cell's aggregate (split storage both)."""
+def _restrict_residual(S, F, E, R, fc):
+    """The residual f - A e of every cell summed into its 2 x 2 aggregate's entry of the coarse
+    right-hand side fc (split storage both; fc's halo and padding are left zero). The two cells
+    (i, 2 jc) and (i, 2 jc + 1) of a row sit at the same place jc + 1 of the two colours' rows,
+    so an aggregate's four residuals are R[0] and R[1] at (i1, jc + 1) and (i2, jc + 1): a unit-
+    stride pass (2x faster than scattering cell by cell; the sums in the same order, so the same
+    float32 values)."""
+    _residual(S, F, E, R)
+    m0, mc = fc.shape[1] - 2, R.shape[2] - 2           # coarse rows; aggregates along a row
+    R0, R1 = R[0], R[1]
+    for ic in range(m0):
+        i1, i2 = 2 * ic + 1, 2 * ic + 2                # 1-based fine rows (i2 may be the zero halo)
+        even, odd = fc[ic % 2, ic + 1], fc[1 - ic % 2, ic + 1]
+        for jc in range(0, mc, 2):
+            even[jc // 2 + 1] = ((R0[i1, jc + 1] + R0[i2, jc + 1]) + R1[i1, jc + 1]) + R1[i2, jc + 1]
+        for jc in range(1, mc, 2):
+            odd[jc // 2 + 1] = ((R0[i1, jc + 1] + R0[i2, jc + 1]) + R1[i1, jc + 1]) + R1[i2, jc + 1]
+
+
+@njit(cache=True)
+def _prolong(E, ec, row, over):
+    """e += over e_c of the cell's aggregate (split storage both): the coarse row in natural order
+    first (row: work array), then both colours of the two fine rows from it with unit stride."""
     n0, m = E.shape[1] - 2, E.shape[2] - 2
-    for c in range(2):
-        Ec = E[c]
-        for i in range(1, n0 + 1):
-            ic = (i - 1) // 2
-            for k in range(1, m + 1):
-                kc = k - 1
-                Ec[i, k] += over * ec[(ic + kc) % 2, ic + 1, kc // 2 + 1]
+    for ic in range((n0 + 1) // 2):
+        even, odd = ec[ic % 2, ic + 1], ec[1 - ic % 2, ic + 1]
+        for jc in range(0, m, 2):
+            row[jc] = even[jc // 2 + 1]
+        for jc in range(1, m, 2):
+            row[jc] = odd[jc // 2 + 1]
+        for i in range(2 * ic + 1, min(2 * ic + 2, n0) + 1):
+            for c in range(2):
+                Ec = E[c]
+                for k in range(1, m + 1):
+                    Ec[i, k] += over * row[k - 1]
 
 
 @njit(cache=True)
-def _vcycle(Ss, F2s, E2s, cinv, n1c, sweeps, over):
+def _vcycle(Ss, F2s, E2s, R2s, rows, cinv, n1c, sweeps, over):
     """E2s[0] = the V-cycle applied to F2s[0], all in the colour-split storage (n1c: the
-    coarsest level's cells across, for the dense solve's numbering)."""
+    coarsest level's cells across, for the dense solve's numbering; R2s, rows: work arrays)."""
     L = len(E2s) - 1
     for lv in range(L):
         E2, F2 = E2s[lv], F2s[lv]
         E2[:] = 0.0
         _smooth(Ss[lv], F2, E2, sweeps, 0)
-        F2s[lv + 1][:] = 0.0
-        _restrict_residual(Ss[lv], F2, E2, F2s[lv + 1])
+        _restrict_residual(Ss[lv], F2, E2, R2s[lv], F2s[lv + 1])
     fc, ec = F2s[L], E2s[L]
     for m in range(cinv.shape[0]):
         s = 0.0
@@ -218,7 +253,7 @@ def _vcycle(Ss, F2s, E2s, cinv, n1c, sweeps, over):
         i, j = m // n1c, m % n1c
         ec[(i + j) % 2, i + 1, j // 2 + 1] = s
     for lv in range(L - 1, -1, -1):
-        _prolong(E2s[lv], E2s[lv + 1], over)
+        _prolong(E2s[lv], E2s[lv + 1], rows[lv], over)
         _smooth(Ss[lv], F2s[lv], E2s[lv], sweeps, 1)
 
 
@@ -274,7 +309,7 @@ def _direction(z, r, d, rz_old, first):
 
 
 @njit(cache=True)
-def _pcg(bx, by, Ss, F2s, E2s, cinv, n1c, r, z, b, x0, tol, max_iter, sweeps, over, accept):
+def _pcg(bx, by, Ss, F2s, E2s, R2s, rows, cinv, n1c, r, z, b, x0, tol, max_iter, sweeps, over, accept):
     """(p haloed, iterations, relative residual); iterations = -1 if neither tol was reached nor
     the residual stalled below accept (round-off: no halving in 5 iterations). r, z: work arrays
     for the residual and the preconditioned residual, haloed."""
@@ -294,13 +329,12 @@ def _pcg(bx, by, Ss, F2s, E2s, cinv, n1c, r, z, b, x0, tol, max_iter, sweeps, ov
         _zero_mean(p, n)
         return p, 0, res
     _split(r, F2s[0])
-    _vcycle(Ss, F2s, E2s, cinv, n1c, sweeps, over)
+    _vcycle(Ss, F2s, E2s, R2s, rows, cinv, n1c, sweeps, over)
     _merge(E2s[0], z)
     rz = _direction(z, r, d, 1.0, True)
     mark, since = 1.0, 0
     for it in range(1, max_iter + 1):
-        _apply(bx, by, d, q)
-        alpha = rz / _dot(d, q)
+        alpha = rz / _apply_dot(bx, by, d, q)
         res = np.sqrt(_step(p, r, d, q, alpha)) / bnorm
         if res < 0.5 * mark:
             mark, since = res, 0
@@ -310,10 +344,35 @@ def _pcg(bx, by, Ss, F2s, E2s, cinv, n1c, r, z, b, x0, tol, max_iter, sweeps, ov
             _zero_mean(p, n)
             return p, it, res
         _split(r, F2s[0])
-        _vcycle(Ss, F2s, E2s, cinv, n1c, sweeps, over)
+        _vcycle(Ss, F2s, E2s, R2s, rows, cinv, n1c, sweeps, over)
         _merge(E2s[0], z)
         rz = _direction(z, r, d, rz, False)
     return p, -1, np.sqrt(_dot(r, r)) / bnorm
+
+
+@njit(cache=True)
+def _levels(shapes):
+    """Zeroed face coefficients (n0+1, n1), (n0, n1+1) and V-cycle split storage of each level
+    (shapes (L, 2)), as typed lists, with the finest and coarsest levels' coefficients apart (a
+    typed list's item costs 4 us from Python)."""
+    bx = List()
+    by = List()
+    S = List()
+    F2 = List()
+    E2 = List()
+    R2 = List()
+    rows = List()
+    for lv in range(shapes.shape[0]):
+        a, b = shapes[lv, 0], shapes[lv, 1]
+        m = (b + 1) // 2
+        bx.append(np.zeros((a + 1, b)))
+        by.append(np.zeros((a, b + 1)))
+        S.append(np.zeros((5, 2, a + 2, m + 2), dtype=np.float32))
+        F2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
+        E2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
+        R2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
+        rows.append(np.zeros(m + 2, dtype=np.float32))
+    return bx, by, S, F2, E2, R2, rows, bx[0], by[0], bx[-1], by[-1]
 
 
 class PressureSolveError(RuntimeError):
@@ -325,8 +384,6 @@ class AggregationMultigrid:
     interior face coefficients 1 / (rho h^2), as vof2d.poisson takes them); guess: a start."""
 
     def __init__(self, n0, n1, *, tol=1e-14, max_iter=100, accept=1e-11, sweeps=2, coarsest=16, over=1.9):
-        from numba.typed import List
-
         # tol: the relative residual aimed at (the direct solves reach 1e-15 to 2e-14; the volume
         # error per step is of this order); accept: what is still taken when round-off stalls CG
         # first (1e-13 to 4e-13 with water and air)
@@ -336,17 +393,10 @@ class AggregationMultigrid:
             a, b = shapes[-1]
             shapes.append(((a + 1) // 2, (b + 1) // 2))
         self.shapes = shapes
-        self.bx, self.by = List(), List()
-        self.S, self.F2, self.E2 = List(), List(), List()      # the V-cycle's colour-split storage
-        for a, b in shapes:
-            self.bx.append(np.zeros((a + 1, b)))
-            self.by.append(np.zeros((a, b + 1)))
-            m = (b + 1) // 2
-            self.S.append(np.zeros((5, 2, a + 2, m + 2), dtype=np.float32))
-            self.F2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
-            self.E2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
-        # plain references to the arrays a solve fills (a typed list's item costs 4 us from Python)
-        self._bx0, self._by0, self._bxc, self._byc = self.bx[0], self.by[0], self.bx[-1], self.by[-1]
+        # the levels' arrays in typed lists built by a cached numba function: a typed list filled
+        # from Python compiles its append anew in every process (1.2 s of a `hybrid tank` start-up)
+        (self.bx, self.by, self.S, self.F2, self.E2, self.R2, self.rows,
+         self._bx0, self._by0, self._bxc, self._byc) = _levels(np.array(shapes, dtype=np.int64))
         self._b = np.zeros((n0 + 2, n1 + 2))
         self._x0 = np.zeros((n0 + 2, n1 + 2))
         self._r = np.zeros((n0 + 2, n1 + 2))       # CG's residual and preconditioned residual
@@ -364,7 +414,7 @@ class AggregationMultigrid:
         x0 = self._x0
         # the last sub-step's pressure is a good start (-A x = -rhs: x is the pressure itself)
         x0[1:-1, 1:-1] = 0.0 if guess is None else guess - guess.mean()
-        p, it, res = _pcg(self._bx0, self._by0, self.S, self.F2, self.E2, cinv, self.shapes[-1][1], self._r,
+        p, it, res = _pcg(self._bx0, self._by0, self.S, self.F2, self.E2, self.R2, self.rows, cinv, self.shapes[-1][1], self._r,
                           self._z, b, x0, self.tol, self.max_iter, self.sweeps, self.over, self.accept)
         if it < 0:
             raise PressureSolveError(f"pressure multigrid-CG did not reach {self.tol:g} in {self.max_iter} iterations "

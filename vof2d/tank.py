@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .advection import VolumeFraction
-from .faces import correct, explicit_update, max_abs, pressure_system, rotation_force
+from .faces import cell_fields, correct, explicit_update, mass_fluxes, max_abs, pressure_system, rotation_force
 from .frame import TankMotion
 from .gravity import interface_force, mean_interface_potential
 from .loads import Loads, _extrapolate, momenta, substep_loads
@@ -108,6 +108,10 @@ class Tank:
         self._phi0 = (initial_motion or TankMotion()).phi
         self.t = 0.0
         self.steps = 0
+        # (time, loads) of the last two sub-steps, kept across advance() calls: a coupling step of
+        # one sub-step extrapolates its end load from the step before it (alone, its load belongs
+        # to the sub-step's middle: half a step late, 1.6 % of the FPSO's roll at 56 %, 0.45 rad/s)
+        self._history = []
         self.volume0 = self.vof.volume()
         self._poisson = PressureSolver(n0, n1, poisson, tol=TANK_TOL)
         # work arrays
@@ -124,6 +128,11 @@ class Tank:
         self._cu = np.zeros((n0 - 1, n1))
         self._cv = np.zeros((n0, n1 - 1))
         self._rhs = np.zeros((n0, n1))
+        self._c_old = np.zeros((n0, n1))
+        self._rho_old = np.zeros((n0, n1))
+        self._mu = np.zeros((n0, n1))
+        self._mx = np.zeros_like(self.u)
+        self._my = np.zeros_like(self.v)
 
     # ------------------------------------------------------------ set-up
     def _initial_fraction(self, surface, sub=256):
@@ -137,10 +146,6 @@ class Tank:
     def density(self, c=None):
         c = self.vof.c if c is None else c
         return self.gas.density + (self.liquid.density - self.gas.density) * c
-
-    def _viscosity(self, c):
-        return self.gas.density * self.gas.viscosity + (
-            self.liquid.density * self.liquid.viscosity - self.gas.density * self.gas.viscosity) * c
 
     def _face_densities(self, rho):
         ru = np.empty((self.n0 + 1, self.n1))
@@ -202,17 +207,17 @@ class Tank:
     def _substep(self, h, motion):
         dx, dy = self.dx, self.dy
         rl, rg = self.liquid.density, self.gas.density
-        c_old = self.vof.c.copy()
-        rho_old = self.density(c_old)
+        c_old, rho_old, mu = self._c_old, self._rho_old, self._mu
+        cell_fields(self.vof.c, rg, rl, rg * self.gas.viscosity, rl * self.liquid.viscosity, c_old, rho_old, mu)
         u, v = self.u, self.v
         self.vof.advect(u, v, h)
-        mx = rg * u * h * dy + (rl - rg) * self.vof.flux_x
-        my = rg * v * h * dx + (rl - rg) * self.vof.flux_y
+        mx, my = self._mx, self._my
+        mass_fluxes(u, v, self.vof.flux_x, self.vof.flux_y, h, dx, dy, rg, rl, mx, my)
         # the face densities carried by the same mass fluxes as the momentum (they equal the
         # averages of the new cell densities: the split's dilatation terms cancel over a step)
         ru, rv = self._ru, self._rv
         transport_momentum(u, v, rho_old, mx, my, dx, dy, rg, rl, self._us, self._vs, ru, rv)
-        viscous_forces(u, v, self._viscosity(c_old), dx, dy, self._fu, self._fv, self.walls == "slip")
+        viscous_forces(u, v, mu, dx, dy, self._fu, self._fv, self.walls == "slip")
         bu, bv = self._rotation_force(motion)
         iu, iv = self._interface_force(motion, self.vof.c)
         us, vs = self._us, self._vs
@@ -248,10 +253,11 @@ class Tank:
     def _advance(self, dt, motion, motion_end):
         end = self.t + dt
         backup = (self.vof.c.copy(), self.u.copy(), self.v.copy(), self.p.copy(), self.t, self.steps,
-                  self.vof.steps)
+                  self.vof.steps, list(self._history))
         start_t = self.t
-        history = []                 # (time, loads) of the last two sub-steps
+        history = self._history      # (time, loads) of the last two sub-steps
         umax = None                  # the largest speed, from the blow-up check of the last sub-step
+        before = momenta(self)       # each sub-step's "after" is the next one's "before"
         while self.t < end - 1e-12 * dt:
             s = (self.t - start_t) / dt
             m = motion if motion_end is None else motion.mix(motion_end, s)
@@ -259,7 +265,6 @@ class Tank:
             n_left = math.ceil((end - self.t) / h - 1e-9)
             h = (end - self.t) / n_left
             mid = motion if motion_end is None else motion.mix(motion_end, s + 0.5 * h / dt)
-            before = momenta(self)
             try:
                 self._substep(h, mid)
             except PressureSolveError as e:          # a NaN reached the pressure solve
@@ -273,7 +278,10 @@ class Tank:
                 self._restore(backup)
                 raise TankError(f"NaN in the velocity at t = {self.t:.4g} s; state rolled back to "
                                 f"t = {start_t:.4g} s. Lower the coupling step or refine the grid")
-            history = (history + [substep_loads(self, mid, before, h)])[-2:]
+            after = momenta(self)
+            history = (history + [substep_loads(self, mid, before, after, h)])[-2:]
+            self._history = history
+            before = after
         return _extrapolate(history, end)
 
     def impulsive_start(self, vx, vy, omega=0.0):
@@ -290,6 +298,7 @@ class Tank:
         p_keep = self.p
         self._project(us, vs, ru, rv, 1.0)
         self.p = p_keep                      # the impulse is not the pressure of the flow
+        self._history = []                   # the loads before the impulse do not continue
 
     def start_flow(self, surface, velocity, motion=None):
         """Restart the tank at t = 0 from a free surface and a flow: surface x -> elevation (m) above
@@ -314,7 +323,7 @@ class Tank:
         self.p = self._hydrostatic_pressure(motion)      # the first pressure solve's starting guess
 
     def _restore(self, b):
-        (self.vof.c[...], self.u, self.v, self.p, self.t, self.steps, self.vof.steps) = b
+        (self.vof.c[...], self.u, self.v, self.p, self.t, self.steps, self.vof.steps, self._history) = b
 
     # ------------------------------------------------------------ outputs
 
