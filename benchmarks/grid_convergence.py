@@ -238,9 +238,11 @@ def plot(png, rows, grids):
             pts = [(hh, v, s) for hh, v, s in zip(h, vals, settled) if v is not None]
             if not pts:
                 continue
-            line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], "-", lw=1, label=f"{w:.2f} rad/s ({kind})")
+            colour = f"C{i}"
+            line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], "-", lw=1, color=colour,
+                            label=f"{w:.2f} rad/s ({kind})")
             for hh, v, s in pts:
-                ax.plot(hh, v, "o", ms=5, mec=line.get_color(), mfc=line.get_color() if s else "none")
+                ax.plot(hh, v, "o", ms=5, color=colour, mfc=colour if s else "none")
             if est is not None:
                 ax.errorbar([0.0], [est.extrapolated], yerr=[est.uncertainty], fmt="s", ms=4, color=line.get_color(),
                             capsize=3)

@@ -82,7 +82,9 @@ def grid_note(study, cells):
         return None
     peak, trough = grid_errors(study["points"], cells)
     chosen = study.get("default")
-    tail = f"; the converged grid chosen from it: {chosen[0]} x {chosen[1]}" if chosen else ""
+    tol = f"{100 * study.get('peak_tolerance', 0.02):g} % / {study.get('trough_tolerance_deg_per_m', 0.02):g} deg/m"
+    tail = (f"; the coarsest grid within {tol} of it: {chosen[0]} x {chosen[1]}" if chosen
+            else f"; no grid of the study is within {tol} of it")
     if peak is None and trough is None:
         return f"VOF sections {cells[0]} x {cells[1]}: not in the grid study{tail}"
     parts = []
