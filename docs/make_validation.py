@@ -194,7 +194,7 @@ def main():
     sys.path.insert(0, str(ROOT))
     from hybrid.bem import bem_database
     from hybrid.case import load_case
-    from hybrid.compare import WAYS, compare
+    from hybrid.compare import QUICK, WAYS, compare
 
     FIG.mkdir(parents=True, exist_ok=True)
     case = load_case(ROOT / "cases" / "fpso.toml")
@@ -230,7 +230,9 @@ def main():
     for key, lines in (("AMPLITUDE", amp_lines), ("RADIATION", rad_lines), ("VOF", vof_lines), ("TDFD", tdfd_lines), ("PEAKS", peak_lines),
                        ("TABLE_ONE", table_one)):
         text = text.replace("{{" + key + "}}", "\n".join(lines))
-    text = text.replace("{{GRIDS}}", "production grids (--full)" if a.full else "the --quick grids")
+    cells = case.tank_model.vof_cells if a.full else QUICK["cells"]
+    text = text.replace("{{GRIDS}}", f"{'production grids (--full)' if a.full else 'the --quick grids'}: "
+                                     f"VOF sections of {cells[0]} x {cells[1]}")
     text = text.replace("{{GRID_STUDY}}", grid_study_section(case))
     figs = "\n".join(f"![{Path(p).stem}](figures/{Path(p).name})" for p in pngs)
     text = text.replace("{{COMPARE_FIGURES}}", figs)
