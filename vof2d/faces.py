@@ -101,13 +101,12 @@ def correct(us, vs, p, ru, rv, h, dx, dy, u, v):
 
 
 @njit(cache=True)
-def cell_fields(c, rho_gas, rho_liquid, mu_gas, mu_liquid, c_old, rho, mu):
-    """The start of a sub-step: c_old = c (the advection overwrites c), the cells' density and
-    dynamic viscosity, both linear in c."""
+def cell_fields(c, rho_gas, rho_liquid, mu_gas, mu_liquid, rho, mu):
+    """The cells' density and dynamic viscosity, both linear in c (at a sub-step's start: the
+    advection then overwrites c)."""
     for i in range(c.shape[0]):
         for j in range(c.shape[1]):
             x = c[i, j]
-            c_old[i, j] = x
             rho[i, j] = rho_gas + (rho_liquid - rho_gas) * x
             mu[i, j] = mu_gas + (mu_liquid - mu_gas) * x
 

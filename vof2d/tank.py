@@ -128,7 +128,6 @@ class Tank:
         self._cu = np.zeros((n0 - 1, n1))
         self._cv = np.zeros((n0, n1 - 1))
         self._rhs = np.zeros((n0, n1))
-        self._c_old = np.zeros((n0, n1))
         self._rho_old = np.zeros((n0, n1))
         self._mu = np.zeros((n0, n1))
         self._mx = np.zeros_like(self.u)
@@ -207,8 +206,8 @@ class Tank:
     def _substep(self, h, motion):
         dx, dy = self.dx, self.dy
         rl, rg = self.liquid.density, self.gas.density
-        c_old, rho_old, mu = self._c_old, self._rho_old, self._mu
-        cell_fields(self.vof.c, rg, rl, rg * self.gas.viscosity, rl * self.liquid.viscosity, c_old, rho_old, mu)
+        rho_old, mu = self._rho_old, self._mu
+        cell_fields(self.vof.c, rg, rl, rg * self.gas.viscosity, rl * self.liquid.viscosity, rho_old, mu)
         u, v = self.u, self.v
         self.vof.advect(u, v, h)
         mx, my = self._mx, self._my
