@@ -259,7 +259,7 @@ def cmd_compare(args):
         cells = QUICK["cells"] if args.quick else case.tank_model.vof_cells
         note = grid_note(load_study(case.grid_study_path), cells)
         if note:
-            print(f"{note} (roll, beam seas; {case.grid_study_path.name})")
+            print(f"{note} (roll in 1 m beam waves; {case.grid_study_path.name})")
     for p in pngs:
         print(p)
     print(out / "curves.csv")
