@@ -197,7 +197,7 @@ def report_converged(specs, run_dir, case_path):
     """The sweep's roll at the grid study's points against their grid-converged estimates
     (cases/<case>.grid_study.json, benchmarks/grid_convergence.py --summary)."""
     from hybrid.case import load_case
-    from hybrid.grid_convergence import load_study
+    from hybrid.grid_convergence import load_study, point_error
 
     case = load_case(case_path)
     study = load_study(case.grid_study_path)
@@ -216,10 +216,8 @@ def report_converged(specs, run_dir, case_path):
             missing += 1
             continue
         v = _roll_deg(r)
-        if pt["kind"] == "trough":
-            err, text = abs(v - est), f"{v - est:+.3f} deg/m"
-        else:
-            err, text = abs(v - est) / est, f"{100 * (v - est) / est:+.1f} %"
+        err = point_error(pt["kind"], v, est)
+        text = f"{v - est:+.3f} deg/m" if pt["kind"] == "trough" else f"{100 * (v - est) / est:+.1f} %"
         if pt["kind"] in worst:
             worst[pt["kind"]] = max(worst[pt["kind"]], err)
         print(f"{100 * pt['fill']:3.0f} % {pt['omega_rad_s']:5.2f} rad/s {pt['kind']:8s}: {v:.3f} deg/m"

@@ -36,7 +36,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).parent))
 from flagship_sweep import MAX_DURATION, _roll_deg  # noqa: E402
 
-from hybrid.grid_convergence import grid_errors, richardson  # noqa: E402
+from hybrid.grid_convergence import grid_errors, point_error, richardson  # noqa: E402
 from hybrid.sweep import RunSpec, SweepError, done, run_sweep  # noqa: E402
 
 ROOT = Path(__file__).parents[1]
@@ -130,11 +130,8 @@ def coupled_table(grids, run_dir):
 
 
 def within(kind, value, est):
-    if kind == "peak":
-        return abs(value - est) <= PEAK_TOL * abs(est)
-    if kind == "trough":
-        return abs(value - est) <= TROUGH_TOL
-    return True
+    tol = {"peak": PEAK_TOL, "trough": TROUGH_TOL}.get(kind)
+    return tol is None or point_error(kind, value, est) <= tol
 
 
 def default_grid(rows, grids):

@@ -53,6 +53,12 @@ def richardson(fine, medium, coarse, ratio=2.0, *, formal_order=1.0, p_min=0.5, 
     return Richardson(p, p_used, fine - e21 / gain, safety * abs(e21) / gain, kind)
 
 
+def point_error(kind, value, converged):
+    """A grid's error at a study point: relative to the converged value at peaks (and between),
+    in deg/m at troughs (a near-zero trough is judged on its own scale)."""
+    return abs(value - converged) if kind == "trough" else abs(value - converged) / abs(converged)
+
+
 def grid_errors(points, cells):
     """(largest peak error relative to the converged estimate, largest trough error in deg/m) of the
     grid `cells` over a grid study's points (the summary's "points"); None where the study did not
@@ -64,9 +70,9 @@ def grid_errors(points, cells):
         if v is None or est is None:
             continue
         if pt["kind"] == "peak":
-            peak = max(peak or 0.0, abs(v - est) / abs(est))
+            peak = max(peak or 0.0, point_error("peak", v, est))
         elif pt["kind"] == "trough":
-            trough = max(trough or 0.0, abs(v - est))
+            trough = max(trough or 0.0, point_error("trough", v, est))
     return peak, trough
 
 

@@ -99,7 +99,6 @@ def correct(us, vs, p, ru, rv, h, dx, dy, u, v):
     _impermeable(u, v)
 
 
-
 @njit(cache=True)
 def cell_fields(c, rho_gas, rho_liquid, mu_gas, mu_liquid, rho, mu):
     """The cells' density and dynamic viscosity, both linear in c (at a sub-step's start: the

@@ -97,26 +97,16 @@ def _setup(bxs, bys, Ss):
 @njit(cache=True)
 def _apply(bx, by, p, out):
     """out = -div(b grad p) on the interior of the haloed arrays, as differences (a pressure of
-    1e5 Pa with 1 Pa variations would lose five digits in d p - sum b p_nb)."""
+    1e5 Pa with 1 Pa variations would lose five digits in d p - sum b p_nb); returns p.out (the
+    sum in the order _dot takes it: CG's step length comes out of the same pass)."""
     n0, n1 = p.shape[0] - 2, p.shape[1] - 2
-    for i in range(n0):
-        for j in range(n1):
-            c = p[i + 1, j + 1]
-            out[i + 1, j + 1] = (bx[i, j] * (c - p[i, j + 1]) + bx[i + 1, j] * (c - p[i + 2, j + 1])
-                                 + by[i, j] * (c - p[i + 1, j]) + by[i, j + 1] * (c - p[i + 1, j + 2]))
-
-
-@njit(cache=True)
-def _apply_dot(bx, by, d, q):
-    """q = -div(b grad d) as _apply, and returns d.q (the sum in the order _dot takes it)."""
-    n0, n1 = d.shape[0] - 2, d.shape[1] - 2
     s = 0.0
     for i in range(n0):
         for j in range(n1):
-            c = d[i + 1, j + 1]
-            x = (bx[i, j] * (c - d[i, j + 1]) + bx[i + 1, j] * (c - d[i + 2, j + 1])
-                 + by[i, j] * (c - d[i + 1, j]) + by[i, j + 1] * (c - d[i + 1, j + 2]))
-            q[i + 1, j + 1] = x
+            c = p[i + 1, j + 1]
+            x = (bx[i, j] * (c - p[i, j + 1]) + bx[i + 1, j] * (c - p[i + 2, j + 1])
+                 + by[i, j] * (c - p[i + 1, j]) + by[i, j + 1] * (c - p[i + 1, j + 2]))
+            out[i + 1, j + 1] = x
             s += c * x
     return s
 
@@ -334,7 +324,7 @@ def _pcg(bx, by, Ss, F2s, E2s, R2s, rows, cinv, n1c, r, z, b, x0, tol, max_iter,
     rz = _direction(z, r, d, 1.0, True)
     mark, since = 1.0, 0
     for it in range(1, max_iter + 1):
-        alpha = rz / _apply_dot(bx, by, d, q)
+        alpha = rz / _apply(bx, by, d, q)
         res = np.sqrt(_step(p, r, d, q, alpha)) / bnorm
         if res < 0.5 * mark:
             mark, since = res, 0
