@@ -65,12 +65,12 @@ def multisine_specs(cells):
             for fill in FILLS]
 
 
-def report_multisine(ms_specs, specs, run_dir, jobs):
+def report_multisine(ms_specs, specs, run_dir, jobs, case_path):
     """Each filling's one-run roll RAO at the sweep's frequencies, next to the regular runs' there."""
-    regular = {(s.fill, s.omega): done(run_dir, s) for s in specs}
+    regular = {(s.fill, s.omega): done(run_dir, s, case_path) for s in specs}
     cpus = []
     for ms in ms_specs:
-        r = done(run_dir, ms)
+        r = done(run_dir, ms, case_path)
         if r is None:
             print(f"multisine {100 * ms.fill:.0f} %: not run")
             continue
@@ -105,11 +105,11 @@ def plot(png, case_path, ms_specs, specs, run_dir, cells):
             rao = frequency_domain(Setup.build(case, fill=fill, model=model), fine)
             ax.plot(fine, np.degrees(abs(rao[:, 3])), color=style, lw=0.9, label=label)
         ms = next(m for m in ms_specs if m.fill == fill)
-        r = done(run_dir, ms)
+        r = done(run_dir, ms, case_path)
         if r is not None:
             w, rao, _ = ms.curve(r)
             ax.plot(w, np.degrees(abs(rao[:, 3])), "C1.-", ms=4, lw=1.2, label=f"TD VOF multisine, Hs {ms.hs:g} m")
-        pts = [(s.omega, done(run_dir, s)) for s in specs if s.fill == fill]
+        pts = [(s.omega, done(run_dir, s, case_path)) for s in specs if s.fill == fill]
         pts = sorted((w, r) for w, r in pts if r is not None)
         for settled, face in ((True, "C0"), (False, "none")):
             sel = [(w, r) for w, r in pts if bool(r["settled"]) == settled]
@@ -144,8 +144,8 @@ def _cost(r):
     return cpu, parts, r.get("vof_substeps")
 
 
-def report(specs, run_dir, jobs):
-    rows = [(s, done(run_dir, s)) for s in specs]
+def report(specs, run_dir, jobs, case_path):
+    rows = [(s, done(run_dir, s, case_path)) for s in specs]
     fin = [(s, r) for s, r in rows if r is not None]
     print(f"{'fill':>5s} {'omega':>6s} {'simulated (s)':>13s} {'wall (s)':>9s} {'cpu (s)':>8s} {'s/sim-s':>8s} "
           f"{'sub-steps':>9s} {'ms/sub':>7s} {'tanks %':>7s} {'ship %':>7s} {'settled':>8s} {'roll (deg/m)':>12s}")
@@ -204,7 +204,7 @@ def report_converged(specs, run_dir, case_path):
     if study is None:
         print(f"\nno grid study at {case.grid_study_path}: run benchmarks/grid_convergence.py --summary")
         return
-    runs = {(s.fill, round(s.omega, 4)): done(run_dir, s) for s in specs}
+    runs = {(s.fill, round(s.omega, 4)): done(run_dir, s, case_path) for s in specs}
     print(f"\nagainst the grid-converged roll ({case.grid_study_path.name}; peaks within "
           f"{100 * study['peak_tolerance']:.0f} %, troughs within {study['trough_tolerance_deg_per_m']:g} deg/m):")
     worst = {"peak": 0.0, "trough": 0.0}
@@ -228,15 +228,15 @@ def report_converged(specs, run_dir, case_path):
                                                                  f"estimate)" if missing else ""))
 
 
-def report_against(specs, run_dir, other_dir, other_start):
+def report_against(specs, run_dir, other_dir, other_start, case_path):
     """The runs on disk against another sweep's (e.g. started from rest against on the frequency-domain
     solution): simulated seconds and CPU of each, and the roll difference in % of the filling's peak,
     over the runs that settled in both."""
     other = specs_in_order(specs[0].vof_cells, other_start)
-    by_key = {(s.fill, s.omega): done(other_dir, s) for s in other}
+    by_key = {(s.fill, s.omega): done(other_dir, s, case_path) for s in other}
     print(f"\nagainst {other_dir.parent} (start {other_start}):")
     for fill in FILLS:
-        pairs = [(s, done(run_dir, s), by_key.get((s.fill, s.omega))) for s in specs if s.fill == fill]
+        pairs = [(s, done(run_dir, s, case_path), by_key.get((s.fill, s.omega))) for s in specs if s.fill == fill]
         pairs = [(s, a, b) for s, a, b in pairs if a is not None and b is not None]
         if not pairs:
             continue
@@ -289,7 +289,7 @@ def main():
     if a.plot:
         return plot(a.plot, a.case, ms_specs, specs, run_dir, a.cells)
     if not a.report:
-        todo = [s for s in (ms_specs if a.multisine else specs)[part::parts] if done(run_dir, s) is None]
+        todo = [s for s in (ms_specs if a.multisine else specs)[part::parts] if done(run_dir, s, a.case) is None]
         if a.limit is not None:
             todo = todo[:a.limit]
         t0 = time.perf_counter()
@@ -300,11 +300,11 @@ def main():
             print(e)
         print(f"this invocation: {len(todo)} runs, {time.perf_counter() - t0:.0f} s wall on {a.jobs} processes, "
               f"{_children_cpu() - c0:.0f} s CPU (this process and its workers)")
-    report(specs, run_dir, a.jobs)
+    report(specs, run_dir, a.jobs, a.case)
     report_converged(specs, run_dir, a.case)
     if a.against:
-        report_against(specs, run_dir, Path(a.against[0]) / "runs", a.against[1])
-    report_multisine(ms_specs, specs, run_dir, a.jobs)
+        report_against(specs, run_dir, Path(a.against[0]) / "runs", a.against[1], a.case)
+    report_multisine(ms_specs, specs, run_dir, a.jobs, a.case)
     meta = Path(a.out) / "sweep.json"
     meta.write_text(json.dumps({"cells": list(a.cells), "fills": FILLS, "omegas": OMEGAS.tolist(),
                                 "max_duration_s": MAX_DURATION}))

@@ -13,7 +13,7 @@ import numpy as np
 
 from hybrid.cli import main as hybrid
 from hybrid.collision import load_collision_case, run_collision
-from hybrid.collision.report import (load_result, plot_energy_ratio, plot_pair, result_path, table_rows,
+from hybrid.collision.report import (load_result, plot_energy_ratio, plot_pair, result_file, table_rows,
                                      wet_to_dry)
 from hybrid.collision.sloshing import graham_rodriguez
 
@@ -33,7 +33,7 @@ def main():
     results = {}
     for t in case.tests:
         for model in (("linear", "vof") if t.wet else ("rigid",)):
-            results[(t.name, model)] = load_result(result_path(out, t.name, model))
+            results[(t.name, model)] = load_result(result_file(out, case, t, model)[2])
     rows = table_rows([r for r in results.values()], case)
     figs = HERE / "figures"
     figs.mkdir(exist_ok=True)

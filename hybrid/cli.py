@@ -272,8 +272,9 @@ def cmd_collide(args):
 
     from .collision import load_collision_case, run_collision
     from .collision.case import dry_twin
-    from .collision.report import (format_table, load_result, plot_energy_ratio, plot_pair, result_path, save_result,
+    from .collision.report import (format_table, load_result, plot_energy_ratio, plot_pair, result_file, save_result,
                                    table_rows, wet_to_dry, write_table)
+    from .provenance import recompute_line, stale_reason
 
     case = load_collision_case(args.case)
     tests = [case.test(n) for n in args.test] if args.test else list(case.tests)
@@ -283,9 +284,22 @@ def cmd_collide(args):
     if duration is not None and not duration > 0:
         raise CaseError(f"--duration must be > 0 s, got {duration}")
 
-    def one(test, model):
+    def where(test, model):
         label = model if test.wet else "rigid"
-        path = result_path(out, test.name, label if duration is None else f"{label}_{duration:g}s")
+        return (label,) + result_file(out, case, test, label, duration)
+
+    why = {}
+    for test in tests:
+        _, words, prov, path = where(test, args.tank)
+        reason = None if path.exists() else stale_reason(out, words, prov, ".h5")
+        if reason:
+            why[reason] = why.get(reason, 0) + 1
+    line = recompute_line("collide", why, len(tests))
+    if line:
+        print(line)
+
+    def one(test, model):
+        label, _, prov, path = where(test, model)
         res = load_result(path)
         if res is not None:
             return res, True
@@ -299,7 +313,7 @@ def cmd_collide(args):
         finally:
             if bar is not None:
                 bar.close()
-        save_result(path, res, {"case": str(case.path), "test": test.name, "tank_model": label})
+        save_result(path, res, {"case": str(case.path), "test": test.name, "tank_model": label}, prov)
         return res, False
 
     results, skipped = [], 0

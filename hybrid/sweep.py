@@ -2,14 +2,18 @@
 tank models; or one-run RAOs from periodic white-noise seas), one result file per run, run
 serially, on local processes, or on a Dask cluster.
 
-A run's result is DIR/runs/<key>.json (RAO and run facts) next to <key>.h5 (time histories),
-the JSON written last and atomically: a run whose JSON exists is done, and a rerun of the sweep
-reads it back instead of running it again. A sweep killed part way therefore loses at most the
-runs that were in flight.
+A run's result is DIR/runs/<key>_<provenance>.json (RAO, run facts and what made them) next to
+the .h5 of the same name (time histories), the JSON written last and atomically: <key> says in
+words what the run is, <provenance> is the key of everything that determines its result (the
+parsed case, the database, the parameters, the solver version: hybrid.provenance). A rerun reads
+a run back only when both match, so an edited case, a new database or solver recomputes, and
+two cases can share one DIR. A sweep killed part way loses at most the runs in flight; a
+damaged result file is run again with a warning.
 """
 from __future__ import annotations
 
 import json
+import logging
 import math
 import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -18,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .provenance import for_run, recompute_line, stale_reason
 
 def _key_parts(spec, after_heading=()):
     """What a run's file name says of its ship and tanks (the same words for every kind of run)."""
@@ -112,17 +117,23 @@ class MultisineSpec:
 _setups = {}
 
 
-def run_one(case_path, spec: RunSpec, run_dir):
+def _stem(spec, prov):
+    return f"{spec.key}_{prov.key}"
+
+
+def run_one(case_path, spec: RunSpec, run_dir, prov=None):
     """Run one spec (in whatever process) and write its files; returns the result's JSON dict."""
     from .case import load_case
     from .rao import Setup, plane_for_heading, run_regular
 
     run_dir = Path(run_dir)
-    ck = (str(case_path),) + spec.setup_key()
+    prov = prov or for_run(case_path, spec)
+    stem = _stem(spec, prov)
+    ck = (prov.case, prov.database) + spec.setup_key()      # an edited case builds a new Setup
     if ck not in _setups:
         _setups[ck] = Setup.build(load_case(case_path), fill=spec.fill, model=spec.model,
                                   damping_ratio=spec.damping_ratio, gamma=spec.gamma, vof_cells=spec.vof_cells)
-    setup, path, plane = _setups[ck], run_dir / f"{spec.key}.h5", plane_for_heading(spec.heading_deg)
+    setup, path, plane = _setups[ck], run_dir / f"{stem}.h5", plane_for_heading(spec.heading_deg)
     if isinstance(spec, MultisineSpec):
         from .rao import run_irregular
 
@@ -135,15 +146,39 @@ def run_one(case_path, spec: RunSpec, run_dir):
                           plane=plane, max_duration=spec.max_duration, start=spec.start)
     d = res.to_json()
     d["spec"] = asdict(spec)
-    tmp = run_dir / f".{spec.key}.json.tmp"
+    d["provenance"] = prov.to_json()
+    tmp = run_dir / f".{stem}.json.tmp"
     tmp.write_text(json.dumps(d))
-    os.replace(tmp, run_dir / f"{spec.key}.json")
+    os.replace(tmp, run_dir / f"{stem}.json")
     return d
 
 
-def done(run_dir, spec):
-    p = Path(run_dir) / f"{spec.key}.json"
-    return json.loads(p.read_text()) if p.exists() else None
+def _read(path):
+    """A stored result, or None with a one-line warning if the file is damaged."""
+    try:
+        d = json.loads(path.read_text())
+        if not isinstance(d, dict) or "provenance" not in d:
+            raise ValueError("not a run result")
+        return d
+    except (OSError, ValueError) as e:
+        logging.getLogger("hybrid").warning("%s is damaged (%s): running it again", path, e)
+        return None
+
+
+def lookup(run_dir, spec, prov):
+    """(the stored result made by exactly this provenance or None, why the run must be redone or
+    None): why names what changed if the directory holds the same run made otherwise."""
+    run_dir = Path(run_dir)
+    p = run_dir / f"{_stem(spec, prov)}.json"
+    if p.exists():
+        d = _read(p)
+        return (d, None) if d is not None else (None, "its result file was damaged")
+    return None, stale_reason(run_dir, spec.key, prov)
+
+
+def done(run_dir, spec, case_path):
+    """The stored result of spec on this case as it is now, or None."""
+    return lookup(run_dir, spec, for_run(case_path, spec))[0]
 
 
 class SweepError(RuntimeError):
@@ -158,8 +193,16 @@ def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, d
 
     run_dir = Path(out) / "runs"
     run_dir.mkdir(parents=True, exist_ok=True)
-    results = {s: done(run_dir, s) for s in specs}
+    provs = {s: for_run(case_path, s) for s in specs}
+    results, why = {}, {}
+    for s in specs:
+        results[s], reason = lookup(run_dir, s, provs[s])
+        if reason:
+            why[reason] = why.get(reason, 0) + 1
     todo = [s for s in specs if results[s] is None]
+    line = recompute_line(desc, why, len(specs))
+    if line:
+        print(line, flush=True)
     failed = {}
     bar = tqdm(total=len(specs), initial=len(specs) - len(todo), desc=desc, unit="run", disable=not progress)
 
@@ -176,16 +219,16 @@ def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, d
             from dask.distributed import Client, as_completed as dask_completed
 
             client = scheduler if hasattr(scheduler, "submit") else Client(scheduler)
-            futs = {client.submit(run_one, str(case_path), s, str(run_dir), pure=False, key=f"run-{s.key}"): s
+            futs = {client.submit(run_one, str(case_path), s, str(run_dir), provs[s], pure=False, key=f"run-{s.key}"): s
                     for s in todo}
             for f in dask_completed(list(futs)):
                 collect(futs[f], f.result)
         elif jobs <= 1:
             for s in todo:
-                collect(s, lambda s=s: run_one(str(case_path), s, run_dir))
+                collect(s, lambda s=s: run_one(str(case_path), s, run_dir, provs[s]))
         else:
             with ProcessPoolExecutor(jobs) as pool:
-                futs = {pool.submit(run_one, str(case_path), s, str(run_dir)): s for s in todo}
+                futs = {pool.submit(run_one, str(case_path), s, str(run_dir), provs[s]): s for s in todo}
                 for f in as_completed(futs):
                     collect(futs[f], f.result)
     finally:

@@ -135,6 +135,26 @@ def test_collide_cli_writes_table_and_resumes(tmp_path, capsys):
     assert "3 test(s) read back" in capsys.readouterr().out
 
 
+def test_collide_after_an_edit_of_the_case_runs_again_and_says_why(tmp_path, capsys):
+    """A softer foam is another collision: results of the old case are not read back for it, and
+    both stay in the folder for their own case."""
+    soft = tmp_path / "soft.toml"
+    text = CASE.read_text()
+    assert "crushing_strength = 0.121e6" in text
+    soft.write_text(text.replace("crushing_strength = 0.121e6", "crushing_strength = 0.08e6"))
+    out = tmp_path / "out"
+    base = ["--test", "N1-V4", "--duration", "0.3", "--out", str(out), "--quiet"]
+    assert main(["collide", str(CASE), *base]) == 0
+    stiff = (out / "collision_linear.csv").read_text()
+    capsys.readouterr()
+    assert main(["collide", str(soft), *base]) == 0
+    assert "collide: running 1 of 1 again: 1 because the case changed" in capsys.readouterr().out
+    assert (out / "collision_linear.csv").read_text() != stiff     # the softer foam is crushed deeper
+    assert main(["collide", str(CASE), *base]) == 0
+    assert "1 test(s) read back" in capsys.readouterr().out
+    assert (out / "collision_linear.csv").read_text() == stiff
+
+
 def test_decrement_of_a_gentle_stop_is_small_and_positive(case):
     """A tank stopped gently (1 cm/s) then held sloshes almost linearly and without forcing: its
     mechanical energy only falls, slowly (laminar boundary layers), so the equivalent decrement is

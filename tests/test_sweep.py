@@ -27,11 +27,83 @@ def test_a_failed_run_does_not_stop_the_others(coarse_fpso, tmp_path):
     out = tmp_path / "sweep"
     with pytest.raises(SweepError, match=r"1 of 3 runs failed(.|\n)*no-such-model"):
         run_sweep(case.path, [good[0], bad, good[1]], out, progress=False)
-    assert sorted(p.name for p in (out / "runs").glob("*.json")) == sorted(f"{s.key}.json" for s in good)
-    stamps = [(out / "runs" / f"{s.key}.json").stat().st_mtime_ns for s in good]
+    assert sorted(p.name for p in (out / "runs").glob("*.json")) == sorted(stored(out, s).name for s in good)
+    stamps = [stored(out, s).stat().st_mtime_ns for s in good]
     again = run_sweep(case.path, good, out, progress=False)
     assert [r["spec"]["omega"] for r in again] == [0.45, 0.7]
-    assert stamps == [(out / "runs" / f"{s.key}.json").stat().st_mtime_ns for s in good]
+    assert stamps == [stored(out, s).stat().st_mtime_ns for s in good]
+
+
+def stored(out, spec):
+    """The one result file of spec in a sweep's folder (its name: the spec's key, then the key of
+    what made it)."""
+    (p,) = (out / "runs").glob(f"{spec.key}_{'?' * 12}.json")
+    return p
+
+
+def case_copy(case, folder, roll_ratio=None):
+    """The case file (and its BEM cache, which does not depend on the damping) copied to folder,
+    its roll damping ratio changed if given."""
+    import shutil
+
+    folder.mkdir(parents=True, exist_ok=True)
+    text = case.path.read_text()
+    if roll_ratio is not None:
+        assert "roll_ratio = 0.10" in text
+        text = text.replace("roll_ratio = 0.10", f"roll_ratio = {roll_ratio}")
+    path = folder / case.path.name
+    path.write_text(text)
+    shutil.copy(case.bem_path, folder / case.bem_path.name)
+    return path
+
+
+def test_an_edited_case_is_run_again_and_says_why(coarse_fpso, tmp_path, capsys):
+    """Issue 15's probe: the same sweep after roll_ratio went from 0.10 to 0.30 in the case file
+    must not print the old curve. Linear tanks at 37 %, two frequencies near the roll peak."""
+    case, _ = coarse_fpso
+    path = case_copy(case, tmp_path / "a")
+    todo = specs([0.45, 0.5])
+    out = tmp_path / "sweep"
+    before = run_sweep(path, todo, out, progress=False)
+    capsys.readouterr()
+    path.write_text(path.read_text().replace("roll_ratio = 0.10", "roll_ratio = 0.30"))
+    after = run_sweep(path, todo, out, progress=False)
+    assert "running 2 of 2 again: 2 because the case changed" in capsys.readouterr().out
+    roll = lambda r: abs(complex(r["rao_real"][3], r["rao_imag"][3]))
+    for b, a in zip(before, after):
+        assert roll(a) < 0.9 * roll(b)            # three times the damping: a lower roll at the peak
+    again = run_sweep(path, todo, out, progress=False)
+    assert again == after and "again" not in capsys.readouterr().out
+
+
+def test_two_cases_share_one_out_and_keep_their_own_results(coarse_fpso, tmp_path, capsys):
+    case, _ = coarse_fpso
+    a, b = case_copy(case, tmp_path / "a"), case_copy(case, tmp_path / "b", roll_ratio=0.3)
+    todo = specs([0.45])
+    out = tmp_path / "shared"
+    ra = run_sweep(a, todo, out, progress=False)
+    rb = run_sweep(b, todo, out, progress=False)
+    assert ra != rb and len(list((out / "runs").glob("*.json"))) == 2
+    stamps = sorted(p.stat().st_mtime_ns for p in (out / "runs").glob("*.json"))
+    capsys.readouterr()
+    assert run_sweep(a, todo, out, progress=False) == ra       # each reads its own back, nothing is redone
+    assert run_sweep(b, todo, out, progress=False) == rb
+    assert sorted(p.stat().st_mtime_ns for p in (out / "runs").glob("*.json")) == stamps
+
+
+@pytest.mark.parametrize("damage", ["truncated", "empty", "braces"])
+def test_a_damaged_result_file_is_run_again_with_a_warning(coarse_fpso, tmp_path, caplog, damage):
+    case, _ = coarse_fpso
+    todo = specs([0.45])
+    out = tmp_path / "sweep"
+    (first,) = run_sweep(case.path, todo, out, progress=False)
+    p = stored(out, todo[0])
+    text = p.read_text()
+    p.write_text({"truncated": text[: len(text) // 2], "empty": "", "braces": "{}"}[damage])
+    with caplog.at_level("WARNING"):
+        (again,) = run_sweep(case.path, todo, out, progress=False)
+    assert [r.message for r in caplog.records if "damaged" in r.getMessage()] != []
+    assert again["rao_real"] == first["rao_real"] and again["rao_imag"] == first["rao_imag"]
 
 
 def test_dask_sweep_killed_halfway_then_rerun(coarse_fpso, tmp_path):
@@ -99,6 +171,6 @@ def test_multisine_run_in_a_sweep_gives_the_frequency_domain_rao(coarse_fpso, tm
         assert good.sum() >= 0.8 * good.size
         err = np.abs(rao[sel, i] - fd[:, i])[good].max() / np.abs(fd[:, i]).max()
         assert err < 0.05, (i, err)
-    stamp = (out / "runs" / f"{spec.key}.json").stat().st_mtime_ns
+    stamp = stored(out, spec).stat().st_mtime_ns
     assert run_sweep(case.path, [spec], out, progress=False)[0]["rao_real"] == r["rao_real"]
-    assert (out / "runs" / f"{spec.key}.json").stat().st_mtime_ns == stamp
+    assert stored(out, spec).stat().st_mtime_ns == stamp

@@ -4,6 +4,7 @@ results (CSV and printed), the measured sloshing decrement and the figures."""
 from __future__ import annotations
 
 import json
+import logging
 import os
 from pathlib import Path
 
@@ -19,11 +20,17 @@ SERIES = (("t", "s"), ("force", "N"), ("penetration", "m"), ("E_D", "J"), ("u_st
           ("u_struck", "m/s"), ("energy", "J"), ("momentum", "kg m/s"))
 
 
-def result_path(out, test, model):
-    return Path(out) / f"{test}_{model}.h5"
+def result_file(out, case, test, model, duration=None):
+    """(words, provenance, path) of a test's result: the file says what it is in words, then the
+    key of everything that made it (hybrid.provenance)."""
+    from ..provenance import collision_provenance
+
+    words = f"{test.name}_{model}" if duration is None else f"{test.name}_{model}_{duration:g}s"
+    prov = collision_provenance(case, test, model, duration)
+    return words, prov, Path(out) / f"{words}_{prov.key}.h5"
 
 
-def save_result(path, res: CollisionResult, inputs: dict):
+def save_result(path, res: CollisionResult, inputs: dict, prov):
     path = Path(path)
     tmp = path.with_suffix(".h5.part")
     with h5py.File(tmp, "w") as h:
@@ -33,6 +40,7 @@ def save_result(path, res: CollisionResult, inputs: dict):
         h.attrs["E_K0_J"] = res.E_K0
         h.attrs["minorsky"] = res.minorsky
         h.attrs["settings"] = json.dumps(res.settings, default=float)
+        h.attrs["provenance"] = json.dumps(prov.to_json())
         for k, v in inputs.items():
             h.attrs[f"input_{k}"] = v
         for name, unit in SERIES:
@@ -45,7 +53,8 @@ def save_result(path, res: CollisionResult, inputs: dict):
 
 
 def load_result(path) -> CollisionResult | None:
-    """A finished test's result, or None if the file is missing or incomplete."""
+    """A finished test's result, or None if the file is missing or incomplete (a damaged file:
+    with a one-line warning)."""
     path = Path(path)
     if not path.exists():
         return None
@@ -59,7 +68,8 @@ def load_result(path) -> CollisionResult | None:
             names = tuple(x for x in h["slosh"].attrs["columns"].split(",") if x)
             return CollisionResult(row["test"], row["tank_model"], float(h.attrs["E_K0_J"]), float(h.attrs["minorsky"]),
                                    slosh=slosh, slosh_names=names, settings=json.loads(h.attrs["settings"]), **data)
-    except (OSError, KeyError):
+    except (OSError, KeyError, ValueError) as e:
+        logging.getLogger("hybrid").warning("%s is damaged (%s): running it again", path, e)
         return None
 
 
