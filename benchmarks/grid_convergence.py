@@ -46,6 +46,8 @@ ROOT = Path(__file__).parents[1]
 POINTS = {0.18: ((0.39, "peak"), (0.45, "trough"), (0.51, "between"), (0.60, "peak")),
           0.37: ((0.42, "peak"), (0.51, "between"), (0.60, "trough"), (0.72, "peak")),
           0.56: ((0.45, "peak"), (0.54, "between"), (0.66, "trough"), (0.81, "peak"))}
+HELD_SUBSTEP = 0.025            # s: the reference runs' sub-step cap (a quarter of the coupling step)
+TIME_CHECK = (((0.56, 0.81), (0.18, 0.60)), (96, 68), (None, 0.05, 0.025, 0.0125))   # points, grid, caps (s)
 PEAK_TOL = 0.02                 # of the converged estimate
 TROUGH_TOL = 0.02               # deg/m
 FORCED = (0.18, 0.57, 30)       # filling, rad/s, periods
@@ -56,12 +58,30 @@ def grid(s):
     return n0, n1
 
 
-def coupled_spec(omega, fill, cells):
-    return RunSpec(omega, "vof", fill, 90.0, None, vof_cells=tuple(cells), max_duration=MAX_DURATION, start="periodic")
+def coupled_spec(omega, fill, cells, max_substep=None):
+    return RunSpec(omega, "vof", fill, 90.0, None, vof_cells=tuple(cells), max_duration=MAX_DURATION, start="periodic",
+                   vof_max_substep=max_substep)
 
 
-def coupled_specs(grids):
-    return [coupled_spec(w, fill, g) for g in grids for fill, pts in POINTS.items() for w, _ in pts]
+def coupled_specs(grids, max_substep=None):
+    return [coupled_spec(w, fill, g, max_substep) for g in grids for fill, pts in POINTS.items() for w, _ in pts]
+
+
+def time_check_specs():
+    pts, cells, caps = TIME_CHECK
+    return [coupled_spec(w, fill, cells, cap) for fill, w in pts for cap in caps]
+
+
+def all_specs(grids):
+    """Every coupled run of the study: each grid as the runs go by default (the sub-step set by the
+    CFL and body-force limits alone), each grid with the sub-step held to HELD_SUBSTEP (the
+    reference: a refinement in space alone), and the time-step check."""
+    seen, out = set(), []
+    for s in coupled_specs(grids) + coupled_specs(grids, HELD_SUBSTEP) + time_check_specs():
+        if s not in seen:
+            seen.add(s)
+            out.append(s)
+    return out
 
 
 def forced_run(case_path, cells, out):
@@ -113,14 +133,14 @@ def study(values, grids, tol):
     return richardson(f, m, c, 2.0, floor=tol)
 
 
-def coupled_table(grids, run_dir):
+def coupled_table(grids, run_dir, max_substep=None):
     """Rows (fill, omega, kind, per-grid roll deg/m and settled flags, Richardson) of what is on disk."""
     rows = []
     for fill, pts in POINTS.items():
         for w, kind in pts:
             vals, settled = [], []
             for g in grids:
-                r = done(run_dir, coupled_spec(w, fill, g))
+                r = done(run_dir, coupled_spec(w, fill, g, max_substep))
                 vals.append(None if r is None else float(_roll_deg(r)))
                 settled.append(None if r is None else bool(r["settled"]))
             # the runs settle to 1 % of the roll window to window: differences below that are noise
@@ -150,7 +170,47 @@ def default_grid(rows, grids):
     return None
 
 
-def markdown(rows, forced, grids, chosen, costs):
+def with_estimates(rows, ref):
+    """rows with the estimates of ref (the same points, another set of runs)."""
+    return [r[:5] + (e[5],) for r, e in zip(rows, ref)]
+
+
+def time_check_table(run_dir):
+    """Markdown: the roll at the time-check points against the sub-step cap, and the cost."""
+    pts, cells, caps = TIME_CHECK
+    out = [f"| fill | omega (rad/s) | sub-step cap | roll (deg/m) | change from the finest cap | sub-steps per "
+           "simulated s | CPU (s) |", "|---|---|---|---:|---:|---:|---:|"]
+    for fill, w in pts:
+        recs = [done(run_dir, coupled_spec(w, fill, cells, cap)) for cap in caps]
+        finest = recs[-1]
+        for cap, r in zip(caps, recs):
+            if r is None:
+                continue
+            v = _roll_deg(r)
+            change = "-" if finest is None else f"{100 * (v - _roll_deg(finest)) / _roll_deg(finest):+.2f} %"
+            label = "none (CFL, body force)" if cap is None else f"{cap:g} s"
+            out.append(f"| {100 * fill:.0f} % | {w:.2f} | {label} | {v:.4f}{'' if r['settled'] else '*'} | {change} | "
+                       f"{r['vof_substeps'] / r['duration_s'] / 2:.1f} | {r['cpu_time_s']:.0f} |")
+    out += ["", f"Grid {cells[0]} x {cells[1]}; sub-steps per simulated second of one section (two sections "
+            "per run); the coupling step is 0.1 s."]
+    return "\n".join(out) + "\n"
+
+
+def markdown(rows, forced, grids, chosen, costs, held=None, timing=None):
+    """The study as markdown. rows: the runs as they go by default, with the estimates of `held`
+    (the same points with the sub-step held to HELD_SUBSTEP: their table comes first) where given."""
+    names = [f"{g[0]} x {g[1]}" for g in grids]
+    out = []
+    if held is not None:
+        out += [f"Sub-step held to at most {HELD_SUBSTEP:g} s (a refinement in space alone: the reference):", ""]
+        out += table(held, grids)
+        out += ["", "As the runs go by default (the sub-step set by the CFL and body-force limits alone, up to the "
+                "0.1 s coupling step; the order and converged value are those of the held runs above):", ""]
+    out += table(rows, grids)
+    return finish(out, rows, forced, grids, chosen, costs, timing)
+
+
+def table(rows, grids):
     names = [f"{g[0]} x {g[1]}" for g in grids]
     out = ["| fill | omega (rad/s) | where | " + " | ".join(names) + " | order | converged (GCI) | "
            + " | ".join(f"error {n}" for n in names) + " |",
@@ -171,6 +231,11 @@ def markdown(rows, forced, grids, chosen, costs):
                     errs.append(f"{100 * (v - est.extrapolated) / est.extrapolated:+.1f} %")
             tail = [order, f"{est.extrapolated:.3f} (+-{est.uncertainty:.3f})"] + errs
         out.append(f"| {100 * fill:.0f} % | {w:.2f} | {kind} | " + " | ".join(cells + tail) + " |")
+    return out
+
+
+def finish(out, rows, forced, grids, chosen, costs, timing):
+    names = [f"{g[0]} x {g[1]}" for g in grids]
     out.append("")
     out.append("Roll RAO in deg/m, 1 m beam waves; * a run that had not settled to 1 % in 800 s (its last "
                "window). Order and converged value from the three finest grids (Richardson; GCI with "
@@ -190,26 +255,33 @@ def markdown(rows, forced, grids, chosen, costs):
                 f"{est.order:.2f}" if math.isfinite(est.order) else est.kind,
                 f"{est.extrapolated:.4g} (+-{est.uncertainty:.2g})"]
             out.append(f"| {label} | " + " | ".join(cells + tail) + " |")
+    if timing:
+        out += ["", "Time-step check: the sub-step held to ever smaller caps at the points where the grids "
+                "disagree most:", "", timing]
     out.append("")
-    for g, (n, cpu, sim) in zip(names, costs):
-        if n:
-            out.append(f"- {g}: {n} coupled runs, {sim:.0f} s simulated, {cpu:.0f} s of CPU "
-                       f"({cpu / max(sim, 1e-9):.3f} s per simulated s)")
+    for label, cost in costs:
+        for g, (n, cpu, sim) in zip(names, cost):
+            if n:
+                out.append(f"- {g}{label}: {n} coupled runs, {sim:.0f} s simulated, {cpu:.0f} s of CPU "
+                           f"({cpu / max(sim, 1e-9):.3f} s per simulated s)")
     out.append("")
-    out.append("Default grid (coarsest with every peak within 2 % and every trough within 0.02 deg/m of the "
-               f"converged estimate): {'not determined' if chosen is None else f'{chosen[0]} x {chosen[1]}'}")
+    out.append("Default grid (coarsest whose runs as they go by default have every peak within 2 % and every "
+               "trough within 0.02 deg/m of the converged estimate): "
+               f"{'not determined' if chosen is None else f'{chosen[0]} x {chosen[1]}'}")
     return "\n".join(out) + "\n"
 
 
-def summary(rows, grids, chosen, md):
+def summary(rows, grids, chosen, md, held=None):
     """The study as data: per point the roll on each grid and the converged estimate; per grid its
     largest peak and trough errors; md: the tables as markdown (docs/make_validation.py puts them
     in docs/validation.md)."""
     points = []
-    for fill, w, kind, vals, settled, est in rows:
+    for i, (fill, w, kind, vals, settled, est) in enumerate(rows):
         points.append({"fill": fill, "omega_rad_s": w, "kind": kind,
                        "roll_deg_per_m": {f"{g[0]}x{g[1]}": v for g, v in zip(grids, vals) if v is not None},
                        "settled": {f"{g[0]}x{g[1]}": s for g, s in zip(grids, settled) if s is not None},
+                       "roll_held_deg_per_m": {} if held is None else {
+                           f"{g[0]}x{g[1]}": v for g, v in zip(grids, held[i][3]) if v is not None},
                        "converged_deg_per_m": None if est is None else est.extrapolated,
                        "uncertainty_deg_per_m": None if est is None else est.uncertainty,
                        "observed_order": None if est is None or not math.isfinite(est.order) else est.order,
@@ -220,12 +292,13 @@ def summary(rows, grids, chosen, md):
         errors[f"{g[0]}x{g[1]}"] = {"peak_error": peak, "trough_error_deg_per_m": trough}
     return {"what": "roll RAO of the FPSO's VOF sections in 1 m beam waves against the grid "
                     "(benchmarks/grid_convergence.py)",
-            "grids": [list(g) for g in grids], "peak_tolerance": PEAK_TOL, "trough_tolerance_deg_per_m": TROUGH_TOL,
+            "grids": [list(g) for g in grids], "held_substep_s": None if held is None else HELD_SUBSTEP,
+            "peak_tolerance": PEAK_TOL, "trough_tolerance_deg_per_m": TROUGH_TOL,
             "default": None if chosen is None else list(chosen), "points": points, "errors": errors,
             "markdown": md}
 
 
-def plot(png, rows, grids):
+def plot(png, rows, grids, held=None):
     from hybrid.plots import plt
 
     fig, axes = plt.subplots(1, len(POINTS), figsize=(4.4 * len(POINTS), 3.6))
@@ -240,6 +313,9 @@ def plot(png, rows, grids):
                             label=f"{w:.2f} rad/s ({kind})")
             for hh, v, s in pts:
                 ax.plot(hh, v, "o", ms=5, color=colour, mfc=colour if s else "none")
+            if held is not None:
+                hv = [(hh, v) for hh, v in zip(h, held[[r[:2] for r in held].index((f, w))][3]) if v is not None]
+                ax.plot([p[0] for p in hv], [p[1] for p in hv], "x--", lw=0.8, ms=5, color=colour)
             if est is not None:
                 ax.errorbar([0.0], [est.extrapolated], yerr=[est.uncertainty], fmt="s", ms=4, color=line.get_color(),
                             capsize=3)
@@ -249,8 +325,9 @@ def plot(png, rows, grids):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     axes[0].set_ylabel("roll RAO (deg/m)")
-    fig.suptitle("FPSO VOF sections: roll RAO against the grid; squares: Richardson's estimate and its GCI "
-                 "(open circles: not settled)", fontsize=9)
+    fig.suptitle("FPSO VOF sections: roll RAO against the grid; circles: the sub-step as by default (open: not "
+                 f"settled); crosses, dashed: held to {HELD_SUBSTEP:g} s; squares: Richardson's estimate from the "
+                 "held runs and its GCI", fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
     print(png)
@@ -279,33 +356,37 @@ def main():
                       flush=True)
         t0 = time.perf_counter()
         try:
-            run_sweep(a.case, coupled_specs(grids), a.out, jobs=a.jobs, desc="grid study")
+            run_sweep(a.case, all_specs(grids), a.out, jobs=a.jobs, desc="grid study")
         except SweepError as e:
             print(e)
         print(f"this invocation: {time.perf_counter() - t0:.0f} s wall")
-    rows = coupled_table(grids, run_dir)
+    held = coupled_table(grids, run_dir, HELD_SUBSTEP)
+    rows = with_estimates(coupled_table(grids, run_dir), held)
     forced = []
     for g in grids:
         f = Path(a.out) / f"forced_{g[0]}x{g[1]}.json"
         forced.append(json.loads(f.read_text()) if f.exists() else None)
     costs = []
-    for g in grids:
-        recs = [done(run_dir, s) for s in coupled_specs([g])]
-        recs = [r for r in recs if r is not None]
-        costs.append((len(recs), sum(r.get("cpu_time_s", r["wall_time_s"]) for r in recs),
-                      sum(r["duration_s"] for r in recs)))
+    for label, cap in (("", None), (f", sub-step held to {HELD_SUBSTEP:g} s", HELD_SUBSTEP)):
+        cost = []
+        for g in grids:
+            recs = [done(run_dir, s) for s in coupled_specs([g], cap)]
+            recs = [r for r in recs if r is not None]
+            cost.append((len(recs), sum(r.get("cpu_time_s", r["wall_time_s"]) for r in recs),
+                         sum(r["duration_s"] for r in recs)))
+        costs.append((label, cost))
     chosen = default_grid(rows, grids)
-    md = markdown(rows, forced if any(forced) else None, grids, chosen, costs)
+    md = markdown(rows, forced if any(forced) else None, grids, chosen, costs, held, time_check_table(run_dir))
     print(md)
     if a.md:
         Path(a.md).write_text(md)
     if a.plot:
-        plot(a.plot, rows, grids)
+        plot(a.plot, rows, grids, held)
     if a.summary is not None:
         from hybrid.case import load_case
 
         path = Path(a.summary) if a.summary else load_case(a.case).grid_study_path
-        path.write_text(json.dumps(summary(rows, grids, chosen, md), indent=1) + "\n")
+        path.write_text(json.dumps(summary(rows, grids, chosen, md, held), indent=1) + "\n")
         print(path)
 
 

@@ -77,9 +77,11 @@ class Setup:
     model: str
     damping_ratio: float | None = None
     vof_cells: tuple | None = None
+    vof_max_substep: float | None = None     # s, of the VOF sections (None: CFL and body force alone)
 
     @classmethod
-    def build(cls, case: Case, fill=None, model=None, *, damping_ratio=None, gamma=None, vof_cells=None, db=None):
+    def build(cls, case: Case, fill=None, model=None, *, damping_ratio=None, gamma=None, vof_cells=None,
+              vof_max_substep=None, db=None):
         from .bem import bem_database
 
         model = model or case.tank_model.model
@@ -100,11 +102,11 @@ class Setup:
         ship = Ship.from_database(db, rad, roll_damping_ratio=d.roll_ratio if gamma is None else gamma,
                                   roll_linear_damping=d.roll_linear, roll_quadratic_damping=d.roll_quadratic)
         ship = ship_for_model(ship, case, fill, model)
-        return cls(case, ship, fill, model, damping_ratio, vof_cells)
+        return cls(case, ship, fill, model, damping_ratio, vof_cells, vof_max_substep)
 
     def tanks(self, plane="transverse"):
         return build_tanks(self.case, self.fill, self.model, damping_ratio=self.damping_ratio, cells=self.vof_cells,
-                           plane=plane)
+                           plane=plane, max_substep=self.vof_max_substep)
 
     def time_step(self, omega):
         sim = self.case.simulation

@@ -157,7 +157,7 @@ class CumminsIntegrator:
         v_star = s.v + 0.5 * h * s.a
         rhs = (f - self.memory.history() - self._b @ v_star - self.ship.stiffness @ x_star
                - self._quadratic(v_pred))
-        a1 = lu_solve(self._lu, rhs)
+        a1 = lu_solve(self._lu, rhs, check_finite=False)   # the step checks the motion it makes
         return ShipState(s.t + h, x_star + 0.25 * h * h * a1, v_star + 0.5 * h * a1, a1)
 
     def commit(self, new: ShipState):

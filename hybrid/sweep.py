@@ -32,6 +32,8 @@ def _key_parts(spec, after_heading=()):
         parts.append(f"g{spec.gamma:g}")
     if spec.vof_cells is not None:
         parts.append(f"c{spec.vof_cells[0]}x{spec.vof_cells[1]}")
+    if spec.vof_max_substep is not None:
+        parts.append(f"hs{spec.vof_max_substep:g}")
     return parts
 
 
@@ -47,6 +49,7 @@ class RunSpec:
     vof_cells: tuple | None = None
     max_duration: float | None = None   # s (None: the case's)
     start: str = "rest"              # or "periodic": on the frequency-domain solution (rao.run_regular)
+    vof_max_substep: float | None = None   # s: the VOF sub-step held below this (None: CFL and body force alone)
 
     @property
     def key(self):
@@ -59,7 +62,8 @@ class RunSpec:
         return "_".join(parts)
 
     def setup_key(self):
-        return (self.model, self.fill, self.damping_ratio, self.gamma, self.vof_cells)
+        return (self.model, self.fill, self.damping_ratio, self.gamma, self.vof_cells,
+                self.vof_max_substep)
 
 
 @dataclass(frozen=True)
@@ -79,6 +83,7 @@ class MultisineSpec:
     damping_ratio: float | None = None
     gamma: float | None = None
     vof_cells: tuple | None = None
+    vof_max_substep: float | None = None
 
     @property
     def key(self):
@@ -121,7 +126,8 @@ def run_one(case_path, spec: RunSpec, run_dir):
     ck = (str(case_path),) + spec.setup_key()
     if ck not in _setups:
         _setups[ck] = Setup.build(load_case(case_path), fill=spec.fill, model=spec.model,
-                                  damping_ratio=spec.damping_ratio, gamma=spec.gamma, vof_cells=spec.vof_cells)
+                                  damping_ratio=spec.damping_ratio, gamma=spec.gamma, vof_cells=spec.vof_cells,
+                                  vof_max_substep=spec.vof_max_substep)
     setup, path, plane = _setups[ck], run_dir / f"{spec.key}.h5", plane_for_heading(spec.heading_deg)
     if isinstance(spec, MultisineSpec):
         from .rao import run_irregular

@@ -68,6 +68,7 @@ class ConvolutionMemory:
         # K_1 .. K_m in the order of buf[head-m .. head-1] (oldest first), weight dt
         self._k_hist = self.kernel[self.length:0:-1] * self.dt
         self.implicit_matrix = 0.5 * self.dt * self.kernel[0]
+        self._history = None   # history() of the current step: a coupling step asks for it three times
 
     @property
     def horizon(self):
@@ -77,8 +78,10 @@ class ConvolutionMemory:
         """mu_{n+1} without its xdot_{n+1} term."""
         if self._steps == 0:
             return np.zeros(self.n_dof)
-        window = self._buf[self._head:self._head + self.length]
-        return np.tensordot(self._k_hist, window, axes=([0, 2], [0, 1]))
+        if self._history is None:
+            window = self._buf[self._head:self._head + self.length]
+            self._history = np.tensordot(self._k_hist, window, axes=([0, 2], [0, 1]))
+        return self._history.copy()
 
     def start(self, xdot0, periodic=None):
         """Initial velocity at t = 0 (default: rest). Must come before the first advance.
@@ -99,6 +102,7 @@ class ConvolutionMemory:
         self._buf[self._head + self.length] = v
         self._head = (self._head + 1) % self.length
         self._steps += 1
+        self._history = None
 
     def advance(self, xdot_new):
         xdot_new = np.asarray(xdot_new, float)

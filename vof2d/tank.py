@@ -88,6 +88,8 @@ class Tank:
         self.n0, self.n1 = n0, n1
         self.dx, self.dy = self.breadth / n0, self.height / n1
         self.liquid, self.gas, self.g, self.cfl = liquid, gas, float(g), float(cfl)
+        if max_substep is not None and not (math.isfinite(max_substep) and max_substep > 0):
+            raise ValueError(f"max_substep must be a finite number > 0 s, or None (got {max_substep})")
         self.max_substep = max_substep
         if walls not in ("no-slip", "slip"):
             raise ValueError(f"walls must be 'no-slip' or 'slip', got {walls!r}")
@@ -244,8 +246,11 @@ class Tank:
         """Advance by dt (s) under the tank's motion (held, or blended linearly to motion_end)."""
         if not (dt > 0 and math.isfinite(dt)):
             raise ValueError(f"dt must be a finite number > 0 s (got {dt})")
-        # the sub-step's linear algebra is small: BLAS threads cost more than they give
-        # (banded Cholesky of a 24 x 17 tank: 0.65 ms with two OpenBLAS threads, 0.12 ms with one)
+        # the direct solves' linear algebra is small: BLAS threads cost more than they give (banded
+        # Cholesky of a 24 x 17 tank: 0.65 ms with two OpenBLAS threads, 0.12 ms with one); the
+        # multigrid path calls no BLAS, and the limit itself costs 24 us a call
+        if self._poisson.method == "multigrid":
+            return self._advance(dt, motion, motion_end)
         with _single_thread_blas():
             return self._advance(dt, motion, motion_end)
 

@@ -123,9 +123,11 @@ class RigidTank:
         pass
 
 
-def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None, plane="transverse"):
+def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None, plane="transverse",
+                max_substep=None):
     """The tank models of the case at one filling (one per [[tanks]] entry). plane: the VOF
-    section's, transverse for beam seas, longitudinal for head seas."""
+    section's, transverse for beam seas, longitudinal for head seas; max_substep (s): the VOF
+    sub-step held below it (None: the CFL and body-force limits alone)."""
     from .linear import LinearTank
 
     if model not in MODELS:
@@ -141,7 +143,8 @@ def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None
         return [LinearTank(gm, g=case.g, modes=modes or opts.modes, damping_ratio=zeta) for gm in geoms]
     from .vof import VofTank
 
-    return [VofTank(gm, g=case.g, cells=tuple(cells or opts.vof_cells), plane=plane) for gm in geoms]
+    return [VofTank(gm, g=case.g, cells=tuple(cells or opts.vof_cells), plane=plane, max_substep=max_substep)
+            for gm in geoms]
 
 
 def ship_for_model(ship, case, fill, model):

@@ -28,14 +28,16 @@ def _rot(phi):
 class VofTank:
     kind = "vof"
 
-    def __init__(self, geometry, *, g=9.81, cells=(48, 34), viscosity=1.0e-6, cfl=0.4, plane="transverse"):
+    def __init__(self, geometry, *, g=9.81, cells=(48, 34), viscosity=1.0e-6, cfl=0.4, plane="transverse",
+                 max_substep=None):
         self.geometry, self.plane, self.g = geometry, plane, g
         s = geometry.spec
         breadth, self.width, xc = geometry.plane_size(plane)
         self.J = geometry.plane_map(plane)
         self.centre = (xc, geometry.reference_height)
         self.tank = Tank(breadth, s.height, geometry.depth, cells, liquid=Fluid(s.liquid_density, viscosity),
-                         gas=AIR, g=g, cfl=cfl, moment_centre=self.centre)
+                         gas=AIR, g=g, cfl=cfl, max_substep=max_substep,
+                         moment_centre=self.centre)
         t = self.tank
         rho = t.density()
         cell = t.dx * t.dy
