@@ -18,7 +18,8 @@ from pathlib import Path
 
 
 from hybrid.case import load_case
-from hybrid.rao import Setup, window_fits
+from hybrid.rao import window_fits
+from hybrid.setup import Setup
 from hybrid.simulate import CoupledRun
 from hybrid.waves import RegularWave
 

@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hybrid.results import rao_of
 from hybrid.sweep import MultisineSpec, RunSpec, SweepError, done, run_sweep
 
 ROOT = Path(__file__).parents[1]
@@ -57,7 +58,7 @@ def specs_in_order(cells, start="rest"):
 
 def _roll_deg(r):
     """A regular run's roll RAO amplitude, deg/m, from its record."""
-    return np.degrees(abs(complex(r["rao_real"][3], r["rao_imag"][3])))
+    return np.degrees(abs(rao_of(r)[3]))
 
 
 def multisine_specs(cells):
@@ -79,7 +80,7 @@ def report_multisine(ms_specs, specs, run_dir, jobs, case_path):
         print(f"\nmultisine {100 * ms.fill:.0f} %: {r['duration_s']:.0f} s simulated, {cpu:.0f} s CPU "
               f"({cpu / r['duration_s']:.3f} s per simulated s, {sub:,} VOF sub-steps)")
         w = np.asarray(r["omega_rad_s"])
-        h = np.asarray(r["rao_real"])[:, 3] + 1j * np.asarray(r["rao_imag"])[:, 3]
+        h = rao_of(r)[:, 3]
         coh = np.asarray(r["coherence"])[:, 3]
         print(f"{'omega':>6s} {'multisine (deg/m)':>17s} {'coherence':>9s} {'regular 1 m (deg/m)':>19s}")
         for om in OMEGAS:
@@ -95,7 +96,7 @@ def report_multisine(ms_specs, specs, run_dir, jobs, case_path):
 def plot(png, case_path, ms_specs, specs, run_dir, cells):
     from hybrid.case import load_case
     from hybrid.plots import plt
-    from hybrid.rao import Setup, frequency_domain
+    from hybrid.setup import Setup, frequency_domain
 
     case = load_case(case_path)
     fine = np.linspace(0.28, 1.19, 183)

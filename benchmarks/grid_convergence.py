@@ -84,15 +84,31 @@ def all_specs(grids):
     return out
 
 
+def forced_path(case_path, cells, out):
+    """(path, provenance) of the forced run's cached result (hybrid.provenance: a changed case,
+    database or solver makes another file)."""
+    from hybrid.provenance import for_run
+
+    prov = for_run(case_path, {"forced": FORCED, "cells": list(cells)})
+    return Path(out) / f"forced_{cells[0]}x{cells[1]}_{prov.key}.json", prov
+
+
+def forced_done(case_path, cells, out):
+    path, _ = forced_path(case_path, cells, out)
+    return json.loads(path.read_text()) if path.exists() else None
+
+
 def forced_run(case_path, cells, out):
     """The aft tank's section under the ship's frequency-domain motion: harmonic amplitudes of the
     roll moment (N m), the sway force (N) and the port-wall elevation (m) over the last 5 periods,
-    and their change from the 5 before. Cached as OUT/forced_<cells>.json."""
-    path = Path(out) / f"forced_{cells[0]}x{cells[1]}.json"
+    and their change from the 5 before. Cached as OUT/forced_<cells>_<provenance>.json."""
+    path, prov = forced_path(case_path, cells, out)
     if path.exists():
         return json.loads(path.read_text())
     from hybrid.case import load_case
-    from hybrid.rao import Setup, harmonic_fit, periodic_start
+    from hybrid.rao import harmonic_fit
+    from hybrid.runs import periodic_start
+    from hybrid.setup import Setup
     from hybrid.ship import ShipState
     from hybrid.tanks import build_tanks
 
@@ -115,7 +131,7 @@ def forced_run(case_path, cells, out):
     last = t > t[-1] - 5 * T + 1e-9
     prev = (t > t[-1] - 10 * T + 1e-9) & ~last
     res = {"cells": list(cells), "fill": fill, "omega_rad_s": omega, "duration_s": float(t[-1]), "cpu_s": cpu,
-           "substeps": tank.tank.steps}
+           "substeps": tank.tank.steps, "provenance": prov.to_json()}
     for j, name in ((1, "roll_moment_Nm"), (2, "sway_force_N"), (3, "eta_port_m")):
         a, b = abs(harmonic_fit(t[last], h[last, j], omega)), abs(harmonic_fit(t[prev], h[prev, j], omega))
         res[name], res[name + "_change"] = float(a), float(abs(a - b) / a)
@@ -133,14 +149,14 @@ def study(values, grids, tol):
     return richardson(f, m, c, 2.0, floor=tol)
 
 
-def coupled_table(grids, run_dir, max_substep=None):
+def coupled_table(grids, run_dir, case_path, max_substep=None):
     """Rows (fill, omega, kind, per-grid roll deg/m and settled flags, Richardson) of what is on disk."""
     rows = []
     for fill, pts in POINTS.items():
         for w, kind in pts:
             vals, settled = [], []
             for g in grids:
-                r = done(run_dir, coupled_spec(w, fill, g, max_substep))
+                r = done(run_dir, coupled_spec(w, fill, g, max_substep), case_path)
                 vals.append(None if r is None else float(_roll_deg(r)))
                 settled.append(None if r is None else bool(r["settled"]))
             # the runs settle to 1 % of the roll window to window: differences below that are noise
@@ -175,13 +191,13 @@ def with_estimates(rows, ref):
     return [r[:5] + (e[5],) for r, e in zip(rows, ref)]
 
 
-def time_check_table(run_dir):
+def time_check_table(run_dir, case_path):
     """Markdown: the roll at the time-check points against the sub-step cap, and the cost."""
     pts, cells, caps = TIME_CHECK
     out = [f"| fill | omega (rad/s) | sub-step cap | roll (deg/m) | change from the finest cap | sub-steps per "
            "simulated s | CPU (s) |", "|---|---|---|---:|---:|---:|---:|"]
     for fill, w in pts:
-        recs = [done(run_dir, coupled_spec(w, fill, cells, cap)) for cap in caps]
+        recs = [done(run_dir, coupled_spec(w, fill, cells, cap), case_path) for cap in caps]
         finest = recs[-1]
         for cap, r in zip(caps, recs):
             if r is None:
@@ -360,23 +376,22 @@ def main():
         except SweepError as e:
             print(e)
         print(f"this invocation: {time.perf_counter() - t0:.0f} s wall")
-    held = coupled_table(grids, run_dir, HELD_SUBSTEP)
-    rows = with_estimates(coupled_table(grids, run_dir), held)
+    held = coupled_table(grids, run_dir, a.case, HELD_SUBSTEP)
+    rows = with_estimates(coupled_table(grids, run_dir, a.case), held)
     forced = []
     for g in grids:
-        f = Path(a.out) / f"forced_{g[0]}x{g[1]}.json"
-        forced.append(json.loads(f.read_text()) if f.exists() else None)
+        forced.append(forced_done(a.case, g, a.out))
     costs = []
     for label, cap in (("", None), (f", sub-step held to {HELD_SUBSTEP:g} s", HELD_SUBSTEP)):
         cost = []
         for g in grids:
-            recs = [done(run_dir, s) for s in coupled_specs([g], cap)]
+            recs = [done(run_dir, s, a.case) for s in coupled_specs([g], cap)]
             recs = [r for r in recs if r is not None]
             cost.append((len(recs), sum(r.get("cpu_time_s", r["wall_time_s"]) for r in recs),
                          sum(r["duration_s"] for r in recs)))
         costs.append((label, cost))
     chosen = default_grid(rows, grids)
-    md = markdown(rows, forced if any(forced) else None, grids, chosen, costs, held, time_check_table(run_dir))
+    md = markdown(rows, forced if any(forced) else None, grids, chosen, costs, held, time_check_table(run_dir, a.case))
     print(md)
     if a.md:
         Path(a.md).write_text(md)

@@ -108,7 +108,8 @@ def vof_section():
 
 def td_fd_section(case):
     from hybrid.plots import plot_raos
-    from hybrid.rao import Setup, frequency_domain, run_regular
+    from hybrid.runs import run_regular
+    from hybrid.setup import Setup, frequency_domain
 
     W = np.array([0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 1.0, 1.2])
     fine = np.linspace(0.3, 1.2, 181)
@@ -134,7 +135,8 @@ def amplitude_section(case, jobs, cells=(24, 17)):
     """The VOF tanks' roll RAO near the 18 % tank resonance at 0.25, 1 and 2 m waves."""
     import matplotlib.pyplot as plt
 
-    from hybrid.rao import Setup, frequency_domain
+    from hybrid.results import rao_of
+    from hybrid.setup import Setup, frequency_domain
     from hybrid.sweep import RunSpec, run_sweep
 
     ws = (0.40, 0.44, 0.48, 0.51, 0.55, 0.58, 0.62)
@@ -149,7 +151,7 @@ def amplitude_section(case, jobs, cells=(24, 17)):
     lines = ["| wave amplitude | " + " | ".join(f"{w:.2f}" for w in ws) + " |", "|---|" + "---:|" * len(ws)]
     for a in amps:
         r = [x for s, x in zip(specs, res) if s.amplitude == a]
-        roll = [math.degrees(abs(complex(x["rao_real"][3], x["rao_imag"][3]))) for x in r]
+        roll = [math.degrees(abs(rao_of(x)[3])) for x in r]
         flag = ["" if x["settled"] else "*" for x in r]
         ax.plot(ws, roll, "o-", ms=3, label=f"TD VOF, {a:g} m")
         lines.append(f"| {a:g} m | " + " | ".join(f"{v:.3f}{f}" for v, f in zip(roll, flag)) + " |")

@@ -93,7 +93,7 @@ def _omega_grid(text):
 
 
 def _setup(args, case):
-    from .rao import Setup
+    from .setup import Setup
 
     try:
         return Setup.build(case, args.fill, args.tank, damping_ratio=getattr(args, "tank_damping", None),
@@ -104,7 +104,8 @@ def _setup(args, case):
 
 def cmd_run(args):
     from .plots import plot_run
-    from .rao import plane_for_heading, run_regular
+    from .runs import run_regular
+    from .setup import plane_for_heading
 
     case = load_case(args.case)
     setup = _setup(args, case)
@@ -139,7 +140,9 @@ def cmd_run(args):
 
 def cmd_rao(args):
     from .plots import plot_raos
-    from .rao import frequency_domain, peaks_and_troughs, rao_table, write_csv
+    from .rao import peaks_and_troughs
+    from .results import rao_of, rao_table, write_csv
+    from .setup import frequency_domain
 
     case = load_case(args.case)
     setup = _setup(args, case)
@@ -159,7 +162,7 @@ def cmd_rao(args):
                          start=args.start) for w in omegas]
         res = run_sweep(case.path, specs, out, jobs=args.jobs, scheduler=args.scheduler, progress=not args.quiet,
                         desc="RAO (time domain)")
-        rao = np.array([np.array(r["rao_real"]) + 1j * np.array(r["rao_imag"]) for r in res])
+        rao = np.array([rao_of(r) for r in res])
         unsettled = [f"{r['omega_rad_s']:.3g}" for r in res if not r["settled"]]
         if unsettled:
             print(f"warning: not settled within max_duration at omega = {', '.join(unsettled)} rad/s", file=sys.stderr)

@@ -20,7 +20,9 @@ from pathlib import Path
 import numpy as np
 
 from .plots import plot_raos
-from .rao import Setup, frequency_domain, peaks_and_troughs, plane_for_heading
+from .rao import peaks_and_troughs
+from .results import rao_of
+from .setup import Setup, frequency_domain, plane_for_heading
 from .sweep import MultisineSpec, RunSpec, run_sweep
 from .tanks import build_tanks
 
@@ -31,7 +33,7 @@ WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF", "TD VOF multisine")
 # "multisine": (spacing, lowest, highest) rad/s of the one-run VOF curve's harmonics per seas;
 # "multisine_seeds": how many random-phase realisations its curve averages (at 18 % one
 # realisation's roll below 0.6 rad/s scatters by up to 25 % of the peak between seeds, 48 x 34);
-# "vof_start": how the VOF runs start: on the frequency-domain solution (hybrid.rao.periodic_start:
+# "vof_start": how the VOF runs start: on the frequency-domain solution (hybrid.runs.periodic_start:
 # over the 90-run flagship sweep 37 % fewer simulated seconds than from rest, the roll within
 # 0.7 % of the peak, benchmarks/README.md)
 QUICK = {"beam": np.round(np.linspace(0.30, 1.00, 11), 4), "head": np.round(np.linspace(0.30, 0.80, 6), 4),
@@ -89,7 +91,7 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
         way = "TD linear" if spec.model == "linear" else "TD VOF"
         w, rows, settled = curves.setdefault((name, spec.fill, way), ([], [], []))
         w.append(spec.omega)
-        rows.append(np.array(r["rao_real"]) + 1j * np.array(r["rao_imag"]))
+        rows.append(rao_of(r))
         settled.append(bool(r["settled"]))
     for k, (w, rows, *settled) in list(curves.items()):
         curves[k] = (np.asarray(w), np.asarray(rows), np.asarray(settled[0] if settled else [True] * len(w), bool))

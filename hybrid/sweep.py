@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .provenance import for_run, recompute_line, stale_reason
+from .results import rao_of
 
 def _key_parts(spec, after_heading=()):
     """What a run's file name says of its ship and tanks (the same words for every kind of run)."""
@@ -53,7 +54,7 @@ class RunSpec:
     gamma: float | None = None
     vof_cells: tuple | None = None
     max_duration: float | None = None   # s (None: the case's)
-    start: str = "rest"              # or "periodic": on the frequency-domain solution (rao.run_regular)
+    start: str = "rest"              # or "periodic": on the frequency-domain solution (runs.run_regular)
     vof_max_substep: float | None = None   # s: the VOF sub-step held below this (None: CFL and body force alone)
 
     @property
@@ -75,7 +76,7 @@ class RunSpec:
 class MultisineSpec:
     """A one-run RAO: a periodic white-noise sea (random-phase multisine on the harmonics of
     `period` inside `band`, significant height hs) run for `duration` and analysed over its last
-    whole periods (hybrid.rao.run_irregular). The coupling step is the largest that divides the
+    whole periods (hybrid.runs.run_irregular). The coupling step is the largest that divides the
     period and is no larger than the case's max_dt."""
     hs: float                        # m
     period: float                    # s: the RAO's frequency spacing is 2 pi / period
@@ -115,7 +116,7 @@ class MultisineSpec:
         """(omega, RAO (n, 6), coherence (n, 6)) of a finished run at its harmonics."""
         w = np.asarray(result["omega_rad_s"])
         keep = (w >= self.band[0]) & (w <= self.band[1])
-        rao = np.asarray(result["rao_real"]) + 1j * np.asarray(result["rao_imag"])
+        rao = rao_of(result)
         return w[keep], rao[keep], np.asarray(result["coherence"])[keep]
 
 
@@ -129,7 +130,8 @@ def _stem(spec, prov):
 def run_one(case_path, spec: RunSpec, run_dir, prov=None):
     """Run one spec (in whatever process) and write its files; returns the result's JSON dict."""
     from .case import load_case
-    from .rao import Setup, plane_for_heading, run_regular
+    from .runs import run_regular
+    from .setup import Setup, plane_for_heading
 
     run_dir = Path(run_dir)
     prov = prov or for_run(case_path, spec)
@@ -141,7 +143,7 @@ def run_one(case_path, spec: RunSpec, run_dir, prov=None):
                                   vof_max_substep=spec.vof_max_substep)
     setup, path, plane = _setups[ck], run_dir / f"{stem}.h5", plane_for_heading(spec.heading_deg)
     if isinstance(spec, MultisineSpec):
-        from .rao import run_irregular
+        from .runs import run_irregular
 
         dt = spec.period / math.ceil(spec.period / setup.case.simulation.max_dt - 1e-9)
         res = run_irregular(setup, hs=spec.hs, spectrum="white", band=tuple(spec.band), period=spec.period,

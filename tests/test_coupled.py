@@ -5,7 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from hybrid.rao import Setup, frequency_domain, run_regular, window_fits
+from hybrid.rao import window_fits
+from hybrid.runs import run_regular
+from hybrid.setup import Setup, frequency_domain
 from hybrid.ship import Ship
 from hybrid.simulate import CoupledRun
 from hybrid.tanks import TankGeometry
@@ -195,7 +197,7 @@ def test_one_irregular_run_gives_the_rao_of_the_regular_sweep(coarse_fpso):
     is the frequency domain's to 0.4 %, checked above; three regular runs are checked directly
     too). The same record as a non-periodic sea, Welch with Hann windows of 675 s over 2,700 s,
     came to 3.9-5.7 % of the peak depending on the seed: leakage at the sharp coupled peaks."""
-    from hybrid.rao import run_irregular
+    from hybrid.runs import run_irregular
 
     case, db = coarse_fpso
     setup = Setup.build(case, fill=0.37, model="linear", gamma=0.10, db=db)

@@ -151,7 +151,7 @@ def test_multisine_run_in_a_sweep_gives_the_frequency_domain_rao(coarse_fpso, tm
     within 5 % of the frequency domain's peak at every harmonic whose coherence exceeds 0.9 (most of
     them; measured 3.0 % for sway, 0.2 % for roll), on a coupling step that divides the period; a
     rerun reads the result back."""
-    from hybrid.rao import Setup, frequency_domain
+    from hybrid.setup import Setup, frequency_domain
     from hybrid.sweep import MultisineSpec
 
     case, db = coarse_fpso

@@ -1,0 +1,91 @@
+"""Run records: what a finished run gives (its RAO, whether it settled, what it cost) as a typed
+record with one JSON form (to_json / from_json), and the one CSV writer of RAO tables.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from irf import DOFS
+
+from .rao import ROTATIONS
+
+
+@dataclass
+class RegularResult:
+    omega: float
+    amplitude: float
+    heading_deg: float
+    rao: np.ndarray                  # (6,) complex, per metre of wave amplitude (rad/m for rotations)
+    settled: bool
+    change: float                    # window_change() at the end
+    duration: float
+    wall_time: float
+    history: dict | None = None
+    cost: dict | None = None         # CoupledRun.timing_attrs(): CPU time, where the wall time went
+
+    def to_json(self):
+        return {"omega_rad_s": self.omega, "amplitude_m": self.amplitude, "heading_deg": self.heading_deg,
+                "rao_real": self.rao.real.tolist(), "rao_imag": self.rao.imag.tolist(), "settled": self.settled,
+                "window_change": self.change, "duration_s": self.duration, **(self.cost or {}),
+                "wall_time_s": self.wall_time}
+
+    @classmethod
+    def from_json(cls, d):
+        cost = {k: d[k] for k in d if k.startswith(("time_", "cpu_time", "vof_substeps"))}
+        return cls(d["omega_rad_s"], d["amplitude_m"], d["heading_deg"], rao_of(d), bool(d["settled"]),
+                   d["window_change"], d["duration_s"], d["wall_time_s"], None, cost or None)
+
+
+@dataclass
+class IrregularResult:
+    omega: np.ndarray              # rad/s
+    rao: np.ndarray                # (n, 6) complex, exp(+i w t), per metre (rad/m for rotations)
+    coherence: np.ndarray          # (n, 6)
+    spectrum: np.ndarray           # S_eta_eta (m^2 s / rad) of the record
+    duration: float
+    wall_time: float
+    history: dict | None = None
+    cost: dict | None = None       # CoupledRun.timing_attrs()
+
+    def to_json(self):
+        return {"omega_rad_s": self.omega.tolist(), "rao_real": self.rao.real.tolist(),
+                "rao_imag": self.rao.imag.tolist(), "coherence": self.coherence.tolist(),
+                "spectrum_m2s": self.spectrum.tolist(), "duration_s": self.duration, **(self.cost or {}),
+                "wall_time_s": self.wall_time}
+
+    @classmethod
+    def from_json(cls, d):
+        cost = {k: d[k] for k in d if k.startswith(("time_", "cpu_time", "vof_substeps"))}
+        return cls(np.asarray(d["omega_rad_s"]), rao_of(d), np.asarray(d["coherence"]), np.asarray(d["spectrum_m2s"]),
+                   d["duration_s"], d["wall_time_s"], None, cost or None)
+
+
+def rao_of(d):
+    """The complex RAO (exp(+i w t), per metre; rad/m for rotations) of a stored record's JSON:
+    (6,) for a regular run, (n, 6) for an irregular one."""
+    return np.asarray(d["rao_real"], float) + 1j * np.asarray(d["rao_imag"], float)
+
+
+def rao_table(omegas, rao):
+    """Rows for rao.csv: omega, then per DOF amplitude (m/m or deg/m) and phase (deg)."""
+    header = ["omega_rad_s"]
+    for i, d in enumerate(DOFS):
+        header += [f"{d}_{'deg_per_m' if i in ROTATIONS else 'm_per_m'}", f"{d}_phase_deg"]
+    rows = []
+    for w, r in zip(omegas, rao):
+        row = [w]
+        for i in range(6):
+            amp = abs(r[i]) * (180 / math.pi if i in ROTATIONS else 1.0)
+            row += [amp, math.degrees(np.angle(r[i]))]
+        rows.append(row)
+    return header, rows
+
+
+def write_csv(path, header, rows):
+    with open(path, "w") as f:
+        f.write(",".join(header) + "\n")
+        for row in rows:
+            f.write(",".join(f"{v:.8g}" for v in row) + "\n")

@@ -1,0 +1,125 @@
+"""Run drivers: one regular-wave run extended until it settles (from rest, or started on the
+frequency-domain periodic solution), and one irregular or multisine run with its cross-spectral
+RAO. Each builds its tanks from a Setup, advances the coupled ship and tanks (hybrid.simulate),
+records the time histories and returns a record (hybrid.results); the analysis is hybrid.rao's.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import frequency
+from .rao import cross_spectral_rao, window_change, window_fits
+from .results import IrregularResult, RegularResult
+from .setup import Setup
+from .simulate import CoupledRun, RunRecorder
+from .tanks import build_tanks
+from .waves import RegularWave
+
+
+START_DAMPING_RATIO = 0.0     # of the linear modes a VOF run starts on: the full-scale sections hardly damp
+
+
+def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, damping_ratio=START_DAMPING_RATIO):
+    """Put a run on the frequency-domain periodic solution at t = 0: the ship's complex motion X
+    (linear tanks: the run's own; VOF sections: linear tanks of the given modal damping ratio),
+    each tank started on its linear response to X, and the linear tanks' loads at t = -dt and 0
+    for the first step's prediction. Returns (X, loads0)."""
+    if setup.model == "vof":
+        lin = build_tanks(setup.case, setup.fill, "linear", damping_ratio=damping_ratio)
+        for tk in tanks:
+            tk.linear_damping_ratio = damping_ratio
+    else:
+        lin = tanks if setup.model == "linear" else []
+    x = amplitude * frequency.response(setup.ship, [omega], heading_deg, lin)[0]
+    for tk in tanks:
+        tk.start_periodic(omega, x)
+    if setup.model in ("vof", "linear"):
+        t_mat = [tk.frequency_matrix(omega) for tk in lin]
+        loads0 = [np.array([np.real(-T @ x * np.exp(1j * omega * t)) for T in t_mat]) for t in (-dt, 0.0)]
+    else:
+        loads0 = None
+    return x, loads0
+
+
+def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None,
+                plane="transverse", max_duration=None, start="rest"):
+    """One regular-wave run, extended until the Fourier amplitudes have settled. plane: of the VOF
+    tank sections (transverse for beam seas, longitudinal for head seas). start: "rest" (the wave
+    ramped up over the case's ramp_periods) or "periodic" (ship and tanks on the linear
+    frequency-domain solution at t = 0, the wave at full height: periodic_start)."""
+    if start not in ("rest", "periodic"):
+        raise ValueError(f"start must be 'rest' or 'periodic', got {start!r}")
+    sim = setup.case.simulation
+    amplitude = sim.wave_amplitude if amplitude is None else amplitude
+    T = 2 * math.pi / omega
+    dt = setup.time_step(omega)
+    ramp = sim.ramp_periods * T if start == "rest" else 0.0
+    wave = RegularWave(amplitude, omega, heading_deg, ramp).bind(setup.ship.database)
+    tanks = setup.tanks(plane)
+    periodic = loads0 = None
+    if start == "periodic":
+        x0, loads0 = periodic_start(setup, tanks, omega, amplitude, heading_deg, dt)
+        periodic = (omega, x0)
+    names = [f"{tk.geometry.spec.name}_{k}" for tk in tanks for k in tk.probes()]
+    inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
+              "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill, "start": start}
+    rec = RunRecorder(path, [tk.geometry.spec.name for tk in tanks], names, inputs)
+    run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec, periodic=periodic, loads0=loads0)
+    max_duration = sim.max_duration if max_duration is None else max_duration
+    if start == "rest":
+        duration = min(ramp + max(20 * T, 150.0), max_duration)
+    else:                         # two windows: what must die out is the linear model's error alone
+        duration = min(2 * sim.fit_periods * T, max_duration)
+    settled, change = False, math.inf
+    while True:
+        h = run.run(duration, progress)
+        x_last, x_prev = window_fits(h["t"], h["x"], omega, sim.fit_periods)
+        change = window_change(x_last, x_prev, omega, amplitude, setup.case.g)
+        if change <= tol:
+            settled = True
+            break
+        if duration >= max_duration:
+            break
+        duration = min(duration + 2 * sim.fit_periods * T, max_duration)
+    rao = x_last / amplitude
+    cost = run.timing_attrs()
+    rec.flush(complete=True, settled=settled, window_change=change, rao_real=rao.real, rao_imag=rao.imag, **cost)
+    return RegularResult(omega, amplitude, heading_deg, rao, settled, change, float(h["t"][-1]), run.wall_time, h,
+                         cost)
+
+
+def run_irregular(setup: Setup, *, hs, tp=10.0, gamma=3.3, heading_deg=90.0, duration=3600.0, seed=1,
+                  segment=None, path=None, progress=None, plane="transverse", dt=None, components=1000,
+                  spectrum="jonswap", band=None, period=None):
+    """One long irregular-sea run and its cross-spectral RAO (the first 10 % of the record, and at
+    least 200 s, are dropped as the start-up transient). period: a periodic sea of that period
+    (a multiple of dt), analysed over its last whole periods without leakage."""
+    from .waves import IrregularWave
+
+    dt = dt or setup.case.simulation.max_dt
+    wave = IrregularWave(hs, tp, gamma, heading_deg, seed=seed, components=components, ramp_time=50.0,
+                         spectrum=spectrum, band=band, period=period).bind(setup.ship.database)
+    tanks = setup.tanks(plane)
+    names = [f"{tk.geometry.spec.name}_{k}" for tk in tanks for k in tk.probes()]
+    rec = RunRecorder(path, [tk.geometry.spec.name for tk in tanks], names,
+                      {"hs_m": hs, "tp_s": tp, "gamma": gamma, "heading_deg": heading_deg, "seed": seed, "dt_s": dt,
+                       "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill})
+    run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
+    h = run.run(duration, progress)
+    start = max(0.1 * duration, 200.0)
+    if period:
+        n_per = int((h["t"][-1] - start) // period)
+        if n_per < 1:
+            raise ValueError(f"duration {duration} s leaves no whole period of {period} s after {start:.0f} s")
+        keep = h["t"] > h["t"][-1] - n_per * period + 0.5 * dt
+        w, rao, coh, see = cross_spectral_rao(h["t"][keep], h["eta"][keep], h["x"][keep], segment=period,
+                                              overlap=0.0, window="boxcar")
+    else:
+        keep = h["t"] >= start
+        seg = segment or min(1024.0, 0.25 * (duration - start))
+        w, rao, coh, see = cross_spectral_rao(h["t"][keep], h["eta"][keep], h["x"][keep], segment=seg)
+    cost = run.timing_attrs()
+    rec.flush(complete=True, **cost)
+    return IrregularResult(w, rao, coh, see, duration, run.wall_time, h, cost)

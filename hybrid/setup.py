@@ -1,0 +1,69 @@
+"""A case made ready to run: the ship for a tank model (database, radiation, Cummins matrices,
+the liquid frozen or not) and how to make its tanks, built once and shared by every run of a
+sweep; and the frequency-domain RAO of that ship, the linear tanks included.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from . import frequency
+from .case import Case
+from .radiation import build_radiation_model
+from .ship import Ship
+from .tanks import build_tanks, ship_for_model
+
+
+@dataclass
+class Setup:
+    """What every run of one sweep shares: the ship for the tank model, and how to make tanks."""
+    case: Case
+    ship: Ship
+    fill: float | None
+    model: str
+    damping_ratio: float | None = None
+    vof_cells: tuple | None = None
+    vof_max_substep: float | None = None     # s, of the VOF sections (None: CFL and body force alone)
+
+    @classmethod
+    def build(cls, case: Case, fill=None, model=None, *, damping_ratio=None, gamma=None, vof_cells=None,
+              vof_max_substep=None, db=None):
+        from .bem import bem_database
+
+        model = model or case.tank_model.model
+        if model != "none" and not case.tanks:
+            model = "none"
+        if case.tanks:
+            if fill is None:
+                if not case.fillings:
+                    raise ValueError("the case has tanks but no fillings: give --fill F (fraction of the tank height)")
+                fill = case.fillings[0]
+            if not 0 < fill < 1:
+                raise ValueError(f"fill {fill} is outside (0, 1); give a fraction of the tank height, e.g. 0.18")
+        if db is None:
+            db, _, _ = bem_database(case, progress=False)
+        rad = build_radiation_model(db, correction=case.irf.correction, t_max=case.irf.t_max, dt=case.irf.dt,
+                                    fit_state=False, compare=False, added_mass_inf=case.irf.added_mass_inf)
+        d = case.damping
+        ship = Ship.from_database(db, rad, roll_damping_ratio=d.roll_ratio if gamma is None else gamma,
+                                  roll_linear_damping=d.roll_linear, roll_quadratic_damping=d.roll_quadratic)
+        ship = ship_for_model(ship, case, fill, model)
+        return cls(case, ship, fill, model, damping_ratio, vof_cells, vof_max_substep)
+
+    def tanks(self, plane="transverse"):
+        return build_tanks(self.case, self.fill, self.model, damping_ratio=self.damping_ratio, cells=self.vof_cells,
+                           plane=plane, max_substep=self.vof_max_substep)
+
+    def time_step(self, omega):
+        sim = self.case.simulation
+        return min(sim.max_dt, 2 * math.pi / omega / sim.steps_per_period)
+
+
+def plane_for_heading(heading_deg):
+    """The VOF sections' plane: longitudinal for head and following seas, transverse otherwise."""
+    return "longitudinal" if abs(math.cos(math.radians(heading_deg))) > 0.7 else "transverse"
+
+
+def frequency_domain(setup: Setup, omegas, heading_deg=90.0):
+    tanks = setup.tanks() if setup.model == "linear" else []
+    return frequency.response(setup.ship, omegas, heading_deg, tanks)
