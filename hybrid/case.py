@@ -76,6 +76,15 @@ class _Table:
                 raise self._err(key, f"must hold numbers > 0, got {v}")
         return v
 
+    def get_named(self, names, kind, default=..., **kw):
+        """get() under the first of `names` (the project's name, then the older ones it replaces,
+        which keep working); giving two of them is an error."""
+        given = [n for n in names if n in self.data]
+        if len(given) > 1:
+            raise self._err(given[1], f"is another name of {given[0]}; give one of them")
+        self.used.update(names)
+        return self.get(given[0] if given else names[0], kind, default, **kw)
+
     def table(self, key, default=...):
         self.used.add(key)
         if key not in self.data:
@@ -324,25 +333,25 @@ def load_case(path):
         tanks.append(spec)
     tm = root.table("tank_model", None)
     log_dec = tm.get("log_decrement", float, None, nonneg=True)
-    zeta = tm.get("damping_ratio", float, None, nonneg=True)
+    zeta = tm.get_named(("tank_damping_ratio", "damping_ratio"), float, None, nonneg=True)
     if log_dec is not None and zeta is not None:
-        raise CaseError(f"{path}: [tank_model] give damping_ratio or log_decrement, not both")
+        raise CaseError(f"{path}: [tank_model] give tank_damping_ratio or log_decrement, not both")
     if log_dec is not None:
         # delta = ln(a_k / a_k+1) = 2 pi zeta / sqrt(1 - zeta^2)
         zeta = log_dec / math.sqrt(4 * math.pi**2 + log_dec**2)
     zeta = 0.05 if zeta is None else zeta
     if zeta >= 1:
-        raise CaseError(f"{path}: [tank_model] damping_ratio {zeta} must be < 1 (a fraction of critical)")
+        raise CaseError(f"{path}: [tank_model] tank_damping_ratio {zeta} must be < 1 (a fraction of critical)")
     cells = tm.get("vof_cells", list, [48, 34], length=2, positive=True)
     tank_model = TankModelSettings(tm.get("model", str, "linear", choices=("none", "rigid", "linear", "vof")),
                                    zeta, tm.get("modes", int, 10, positive=True), tuple(int(c) for c in cells))
     tm.done()
     d = root.table("damping", None)
-    damping = Damping(d.get("roll_ratio", float, 0.10, nonneg=True), d.get("roll_linear", float, 0.0, nonneg=True),
+    damping = Damping(d.get_named(("roll_damping_ratio", "roll_ratio"), float, 0.10, nonneg=True), d.get("roll_linear", float, 0.0, nonneg=True),
                       d.get("roll_quadratic", float, 0.0, nonneg=True))
     d.done()
     if damping.roll_ratio >= 1:
-        raise CaseError(f"{path}: [damping] roll_ratio {damping.roll_ratio} must be < 1 (a fraction of critical)")
+        raise CaseError(f"{path}: [damping] roll_damping_ratio {damping.roll_ratio} must be < 1 (a fraction of critical)")
     sm = root.table("simulation", None)
     sim = Simulation(sm.get("steps_per_period", int, 60, positive=True), sm.get("max_dt", float, 0.1, positive=True),
                      sm.get("ramp_periods", float, 3.0, nonneg=True), sm.get("fit_periods", int, 5, positive=True),

@@ -402,13 +402,16 @@ def build_parser():
     k.set_defaults(func=cmd_tank)
 
     def tank_options(q, damping=True):
-        q.add_argument("--fill", type=float, help="filling, a fraction of the tank height (default: the case's first)")
+        q.add_argument("--fill-fraction", "--fill", dest="fill", type=float,
+                       help="filling, a fraction of the tank height (default: the case's first)")
         q.add_argument("--tank", choices=("none", "rigid", "linear", "vof"), help="tank model (default: the case's)")
         q.add_argument("--heading", type=float, default=90.0, help="deg, direction waves travel to: 90 beam, 180 head")
         q.add_argument("--amplitude", type=float, help="wave amplitude, m (default: the case's)")
-        q.add_argument("--gamma", type=float, help="roll damping ratio (fraction of critical)")
+        q.add_argument("--roll-damping-ratio", "--gamma", dest="gamma", type=float,
+                       help="roll damping ratio, a fraction of critical (default: the case's)")
         if damping:
-            q.add_argument("--tank-damping", type=float, help="damping ratio of the linear sloshing modes")
+            q.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping", type=float,
+                           help="damping ratio of the linear sloshing modes, a fraction of critical")
         q.add_argument("--out", help="output path")
         q.add_argument("--quiet", action="store_true")
         q.add_argument("--start", choices=("rest", "periodic"), default="rest",
@@ -437,7 +440,8 @@ def build_parser():
     c = sub.add_parser("compare", help="RAOs per filling four ways: FD frozen, FD linear, TD linear, "
                                         "TD VOF; and TD VOF from one multisine run")
     c.add_argument("case")
-    c.add_argument("--fill", type=float, action="append", help="filling (repeatable; default the case's)")
+    c.add_argument("--fill-fraction", "--fill", dest="fill", type=float, action="append",
+                   help="filling, a fraction of the tank height (repeatable; default the case's)")
     c.add_argument("--quick", action="store_true", help="coarse VOF grids and about 12 frequencies")
     c.add_argument("--seas", action="append", choices=("beam", "head"), help="default both")
     c.add_argument("--amplitude", type=float, help="wave amplitude of the time-domain runs, m")
@@ -448,7 +452,8 @@ def build_parser():
     c.set_defaults(func=cmd_compare)
     n = sub.add_parser("tanks", help="natural frequencies of the tanks (seed 002 Table I) and the free-surface GM loss")
     n.add_argument("case")
-    n.add_argument("--fill", type=float, action="append", help="filling (repeatable; default the case's)")
+    n.add_argument("--fill-fraction", "--fill", dest="fill", type=float, action="append",
+                   help="filling, a fraction of the tank height (repeatable; default the case's)")
     n.set_defaults(func=cmd_tanks)
     x = sub.add_parser("collide", help="ship collision tests with sloshing (seed 000): table, histories, figures")
     x.add_argument("case", help="collision case file, e.g. cases/tabri_collision.toml")

@@ -43,6 +43,19 @@ def test_bad_input_names_the_key(tmp_path, old, new, match):
         load_case(_edit(tmp_path, old, new))
 
 
+def test_older_key_names_still_read_the_same_case(tmp_path):
+    """roll_ratio and damping_ratio are the older names of roll_damping_ratio and
+    tank_damping_ratio: a case with them parses to the same settings; both names at once is an
+    error that names them."""
+    new = load_case(FPSO)
+    p = _edit(tmp_path, r"^roll_damping_ratio = 0.10", "roll_ratio = 0.10")
+    p.write_text(p.read_text().replace("tank_damping_ratio = 0.05", "damping_ratio = 0.05"))
+    old = load_case(p)
+    assert (old.damping, old.tank_model) == (new.damping, new.tank_model)
+    with pytest.raises(CaseError, match=r"\[damping\] roll_ratio: is another name of roll_damping_ratio"):
+        load_case(_edit(tmp_path, r"^roll_damping_ratio = 0.10", "roll_damping_ratio = 0.10\nroll_ratio = 0.2"))
+
+
 def test_missing_file_and_bad_toml(tmp_path):
     with pytest.raises(CaseError, match="no such case file"):
         load_case(tmp_path / "nope.toml")

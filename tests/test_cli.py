@@ -133,3 +133,13 @@ def test_mesh_file_hull_with_symmetries(tmp_path):
     assert facts["mesh_displacement_m3"] == pytest.approx(SMALL_BARGE.mesh_volume(1.3), rel=5e-4)
     assert type(body.mesh).__name__ == "ReflectionSymmetricMesh"
     assert facts["lid_panels"] > 0
+
+
+def test_the_project_names_of_flags_and_their_older_names_are_one_option():
+    from hybrid.cli import build_parser
+
+    p = build_parser()
+    new = p.parse_args(["rao", "c.toml", "--fill-fraction", "0.37", "--roll-damping-ratio", "0.2",
+                        "--tank-damping-ratio", "0.03"])
+    old = p.parse_args(["rao", "c.toml", "--fill", "0.37", "--gamma", "0.2", "--tank-damping", "0.03"])
+    assert (new.fill, new.gamma, new.tank_damping) == (old.fill, old.gamma, old.tank_damping) == (0.37, 0.2, 0.03)

@@ -49,8 +49,8 @@ def case_copy(case, folder, roll_ratio=None):
     folder.mkdir(parents=True, exist_ok=True)
     text = case.path.read_text()
     if roll_ratio is not None:
-        assert "roll_ratio = 0.10" in text
-        text = text.replace("roll_ratio = 0.10", f"roll_ratio = {roll_ratio}")
+        assert "roll_damping_ratio = 0.10" in text
+        text = text.replace("roll_damping_ratio = 0.10", f"roll_damping_ratio = {roll_ratio}")
     path = folder / case.path.name
     path.write_text(text)
     shutil.copy(case.bem_path, folder / case.bem_path.name)
@@ -66,7 +66,7 @@ def test_an_edited_case_is_run_again_and_says_why(coarse_fpso, tmp_path, capsys)
     out = tmp_path / "sweep"
     before = run_sweep(path, todo, out, progress=False)
     capsys.readouterr()
-    path.write_text(path.read_text().replace("roll_ratio = 0.10", "roll_ratio = 0.30"))
+    path.write_text(path.read_text().replace("roll_damping_ratio = 0.10", "roll_damping_ratio = 0.30"))
     after = run_sweep(path, todo, out, progress=False)
     assert "running 2 of 2 again: 2 because the case changed" in capsys.readouterr().out
     roll = lambda r: abs(complex(r["rao_real"][3], r["rao_imag"][3]))
