@@ -131,7 +131,7 @@ def forced_run(case_path, cells, out):
     last = t > t[-1] - 5 * T + 1e-9
     prev = (t > t[-1] - 10 * T + 1e-9) & ~last
     res = {"cells": list(cells), "fill": fill, "omega_rad_s": omega, "duration_s": float(t[-1]), "cpu_s": cpu,
-           "substeps": tank.tank.steps, "provenance": prov.to_json()}
+           "substeps": tank.substeps, "provenance": prov.to_json()}
     for j, name in ((1, "roll_moment_Nm"), (2, "sway_force_N"), (3, "eta_port_m")):
         a, b = abs(harmonic_fit(t[last], h[last, j], omega)), abs(harmonic_fit(t[prev], h[prev, j], omega))
         res[name], res[name + "_change"] = float(a), float(abs(a - b) / a)

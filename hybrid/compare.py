@@ -111,7 +111,7 @@ def tank_marks(case, fill, heading_deg):
     marks = {}
     for tk in build_tanks(case, fill, "linear"):
         w0 = round(tk.natural_frequencies[plane], 3)
-        marks.setdefault(w0, []).append(tk.geometry.spec.name)
+        marks.setdefault(w0, []).append(tk.name)
     return [(w0, f"{'/'.join(n)} {w0:.3f}") for w0, n in marks.items()]
 
 

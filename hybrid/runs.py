@@ -62,10 +62,10 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     if start == "periodic":
         x0, loads0 = periodic_start(setup, tanks, omega, amplitude, heading_deg, dt)
         periodic = (omega, x0)
-    names = [f"{tk.geometry.spec.name}_{k}" for tk in tanks for k in tk.probes()]
+    names = [f"{tk.name}_{k}" for tk in tanks for k in tk.probes()]
     inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
               "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill, "start": start}
-    rec = RunRecorder(path, [tk.geometry.spec.name for tk in tanks], names, inputs)
+    rec = RunRecorder(path, [tk.name for tk in tanks], names, inputs)
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec, periodic=periodic, loads0=loads0)
     max_duration = sim.max_duration if max_duration is None else max_duration
     if start == "rest":
@@ -102,8 +102,8 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, gamma=3.3, heading_deg=90.0, dur
     wave = IrregularWave(hs, tp, gamma, heading_deg, seed=seed, components=components, ramp_time=50.0,
                          spectrum=spectrum, band=band, period=period).bind(setup.ship.database)
     tanks = setup.tanks(plane)
-    names = [f"{tk.geometry.spec.name}_{k}" for tk in tanks for k in tk.probes()]
-    rec = RunRecorder(path, [tk.geometry.spec.name for tk in tanks], names,
+    names = [f"{tk.name}_{k}" for tk in tanks for k in tk.probes()]
+    rec = RunRecorder(path, [tk.name for tk in tanks], names,
                       {"hs_m": hs, "tp_s": tp, "gamma": gamma, "heading_deg": heading_deg, "seed": seed, "dt_s": dt,
                        "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill})
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)

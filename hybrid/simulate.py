@@ -93,8 +93,8 @@ class CoupledRun:
         self._loads = [np.zeros((len(self.tanks), 6))] * 2 if loads0 is None else [np.asarray(l, float) for l in loads0]
         names = []
         for i, tank in enumerate(self.tanks):
-            names += [f"{tank.geometry.spec.name}_{k}" for k in tank.probes()]
-        self.recorder = recorder or RunRecorder(tank_names=[t.geometry.spec.name for t in self.tanks], probe_names=names)
+            names += [f"{tank.name}_{k}" for k in tank.probes()]
+        self.recorder = recorder or RunRecorder(tank_names=[t.name for t in self.tanks], probe_names=names)
         self._record()
         self.wall_time = 0.0
         self.cpu_time = 0.0          # this process's CPU seconds in run(): immune to a paused or shared machine
@@ -142,7 +142,7 @@ class CoupledRun:
         tanks' sub-steps (the tanks' cost is their sub-steps times the cost of one)."""
         d = {"wall_time_s": self.wall_time, "cpu_time_s": self.cpu_time}
         d.update({f"time_{k}": v for k, v in self.timing.items()})
-        sub = [t.tank.steps for t in self.tanks if getattr(t, "kind", "") == "vof"]
+        sub = [t.substeps for t in self.tanks if t.kind == "vof"]
         if sub:
             d["vof_substeps"] = int(sum(sub))
         return d

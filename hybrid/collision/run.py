@@ -257,7 +257,7 @@ TANK_BOTTOM_ABOVE_BASE = 0.01
 def _run_with_vof(case, test, system, y0, duration, settings, progress):
     tanks = vof_tanks(case, test, system)
     h = case.sloshing.vof_step
-    names = tuple(f"eta_{tk.geometry.spec.name}_{side}_m" for tk in tanks for side in ("aft", "fore"))
+    names = tuple(f"eta_{tk.name}_{side}_m" for tk in tanks for side in ("aft", "fore"))
 
     def probes(_y):
         out = []

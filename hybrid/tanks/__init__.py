@@ -1,6 +1,9 @@
 """Tank models behind one interface.
 
-Every model is built for one tank of the case at one filling and offers:
+Every model is built for one tank of the case at one filling and offers (TankModel, the
+interface as a Protocol; TankBase gives the name and the sub-step count):
+  kind: its model ("rigid", "linear", "vof"); name: the case's name of its tank;
+  substeps: the CFD sub-steps taken so far (0 for models without);
   frozen: the liquid as a rigid mass (mass, centroid relative to the ship's reference point,
           inertia about its centroid), which the ship's mass matrix already carries;
   advance(dt, s0, s1) -> (6,) the liquid's load on the ship about the reference point at the
@@ -19,6 +22,7 @@ point, see Ship.with_cargo), "rigid" (frozen: adds nothing), "linear" (hybrid.ta
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -103,7 +107,33 @@ class TankGeometry:
         return s.length, s.breadth, -float(self.lever[0])
 
 
-class RigidTank:
+class TankModel(Protocol):
+    kind: str
+    geometry: TankGeometry
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def substeps(self) -> int: ...
+
+    def advance(self, dt, s0, s1) -> np.ndarray: ...
+
+    def probes(self) -> dict: ...
+
+    def start_periodic(self, omega, x) -> None: ...
+
+
+class TankBase:
+    """What every tank model has from its geometry."""
+    substeps = 0
+
+    @property
+    def name(self):
+        return self.geometry.spec.name
+
+
+class RigidTank(TankBase):
     """Frozen liquid: the ship carries it, so no excess load."""
     kind = "rigid"
 

@@ -33,6 +33,8 @@ from scipy.linalg import expm
 
 from vof2d.linear import odd_modes, stokes_joukowski_inertia
 
+from . import TankBase
+
 
 @dataclass
 class SloshPlane:
@@ -148,7 +150,7 @@ class ModalIntegrator:
         return force, moment
 
 
-class LinearTank:
+class LinearTank(TankBase):
     """A box tank's linear sloshing on the ship: a transverse and a longitudinal SloshPlane."""
     kind = "linear"
 

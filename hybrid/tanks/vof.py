@@ -18,6 +18,7 @@ from vof2d import AIR, Fluid, Tank, TankMotion
 from vof2d.linear import forced_modes, odd_modes, relative_velocity
 
 from ..ship import ShipState
+from . import TankBase
 
 
 def _rot(phi):
@@ -25,8 +26,12 @@ def _rot(phi):
     return np.array([[c, -s], [s, c]])
 
 
-class VofTank:
+class VofTank(TankBase):
     kind = "vof"
+
+    @property
+    def substeps(self):
+        return self.tank.steps
 
     def __init__(self, geometry, *, g=9.81, cells=(48, 34), viscosity=1.0e-6, cfl=0.4, plane="transverse",
                  max_substep=None):
