@@ -273,107 +273,51 @@ def cmd_compare(args):
 def cmd_collide(args):
     from tqdm import tqdm
 
-    from .collision import load_collision_case, run_collision
-    from .collision.case import dry_twin
-    from .collision.report import (format_table, load_result, plot_energy_ratio, plot_pair, result_file, save_result,
-                                   table_rows, wet_to_dry, write_table)
-    from .provenance import recompute_line, stale_reason
+    from .collision import load_collision_case
+    from .collision.report import format_table, table_rows, wet_to_dry, write_table
+    from .collision.sweep import CollisionSet
 
     case = load_collision_case(args.case)
     tests = [case.test(n) for n in args.test] if args.test else list(case.tests)
-    out = Path(args.out) if args.out else Path("results") / case.name
-    out.mkdir(parents=True, exist_ok=True)
-    duration = args.duration
-    if duration is not None and not duration > 0:
-        raise CaseError(f"--duration must be > 0 s, got {duration}")
-
-    def where(test, model):
-        label = model if test.wet else "rigid"
-        return (label,) + result_file(out, case, test, label, duration)
-
-    why = {}
-    for test in tests:
-        _, words, prov, path = where(test, args.tank)
-        reason = None if path.exists() else stale_reason(out, words, prov, ".h5")
-        if reason:
-            why[reason] = why.get(reason, 0) + 1
-    line = recompute_line("collide", why, len(tests))
+    if args.duration is not None and not args.duration > 0:
+        raise CaseError(f"--duration must be > 0 s, got {args.duration}")
+    bar = None if args.quiet else (lambda t: tqdm(desc=f"{t.name} vof steps", unit="step", leave=False))
+    cs = CollisionSet(case, tests, args.tank, Path(args.out) if args.out else Path("results") / case.name,
+                      args.duration, bar)
+    line = cs.recompute_line()
     if line:
         print(line)
-
-    def one(test, model):
-        label, _, prov, path = where(test, model)
-        res = load_result(path)
-        if res is not None:
-            return res, True
-        bar = None
-        progress = None
-        if label == "vof" and not args.quiet:
-            bar = tqdm(desc=f"{test.name} vof steps", unit="step", leave=False)
-            progress = lambda k, n: (setattr(bar, "total", n), bar.update(k - bar.n))
-        try:
-            res = run_collision(case, test, label, duration=duration, progress=progress)
-        finally:
-            if bar is not None:
-                bar.close()
-        save_result(path, res, {"case": str(case.path), "test": test.name, "tank_model": label}, prov)
-        return res, False
-
-    results, skipped = [], 0
-    for test in tqdm(tests, desc="tests", unit="test", disable=args.quiet):
-        res, old = one(test, args.tank)
-        skipped += old
-        results.append(res)
+    done = [cs.one(t) for t in tqdm(tests, desc="tests", unit="test", disable=args.quiet)]
+    results = [r for r, _ in done]
     rows = table_rows(results, case)
     print(format_table(rows))
+    skipped = sum(old for _, old in done)
     if skipped:
-        print(f"({skipped} test(s) read back from {out}: already done)")
+        print(f"({skipped} test(s) read back from {cs.out}: already done)")
     for wet, dry, r_ed, r_rel in wet_to_dry(rows):
         print(f"{wet} / {dry}: E_D wet / dry {r_ed:.3f}, (E_D / E_K0) wet / dry {r_rel:.3f}")
-    csv = write_table(out / f"collision_{args.tank}.csv", rows)
-    print(csv)
-    by = {r.test: r for r in results}
-    pair = args.pair or ("S1-V7" if "S1-V7" in by else None)
-    for r in results:
-        twin = dry_twin(r.test)
-        if twin and (pair is None or r.test == pair) and any(t.name == twin for t in case.tests):
-            dry = by.get(twin) or one(case.test(twin), "rigid")[0]
-            print(plot_pair(out / f"force_{r.test}_{twin}_{args.tank}.png", r, dry))
-            break
-    print(plot_energy_ratio(out / f"energy_ratio_{args.tank}.png", rows, case))
+    print(write_table(cs.out / f"collision_{args.tank}.csv", rows))
+    for png in cs.figures(results, rows, args.pair):
+        print(png)
     if args.fit_decrement:
-        from .collision.decrement import fit, measure_tests
-
         print("sloshing decrement of each wet tank on its VOF section after the impact (eq. 12):")
-        runs = measure_tests(case, tests, progress=lambda r: print(
+        csv, fitted = cs.fit_decrement(progress=lambda r: print(
             f"  {r.test:7s} {r.tank:4s} h_w/l_T {r.fill_ratio:.2f} u0 {r.u0:.1f} m/s: speed loss {r.speed_loss:.3f} m/s "
             f"over {r.pulse:.3f} s, crests {1e3 * r.crests[0]:.1f} / {1e3 * r.crests[1]:.1f} mm (delta {r.delta_crests:.3f}), "
             f"delta from the energy {r.delta:.3f}"))
-        lines = ["test,tank,fill_ratio,u0_m_s,speed_loss_m_s,pulse_s,X1_m,X2_m,log_decrement_crests,log_decrement"]
-        lines += [f"{r.test},{r.tank},{r.fill_ratio:g},{r.u0:g},{r.speed_loss:.6g},{r.pulse:.6g},{r.crests[0]:.6g},"
-                  f"{r.crests[1]:.6g},{r.delta_crests:.6g},{r.delta:.6g}" for r in runs]
-        (out / "decrement_vof.csv").write_text("\n".join(lines) + "\n")
-        try:
-            c, rms = fit(runs)
+        if isinstance(fitted, str):
+            print(f"fit: {fitted}")
+        else:
+            (c, rms) = fitted
             print(f"fit: delta = {c[0]:.3f} + {c[1]:.3f} h_w/l_T + {c[2]:.3f} u0 (rms residual {rms:.3f}); "
                   f"[sloshing] log_decrement_fit = [{c[0]:.4g}, {c[1]:.4g}, {c[2]:.4g}]")
-        except ValueError as e:
-            print(f"fit: {e}")
-        print(out / "decrement_vof.csv")
+        print(csv)
     if args.decrement:
-        lines = ["test,log_decrement,E_D_J,E_D_over_E_K0"]
         print("sensitivity of E_D to the log decrement (linear tanks):")
-        for test in tests:
-            if not test.wet:
-                continue
-            vals = []
-            for d in args.decrement:
-                r = run_collision(case, test, "linear", log_decrement=d, duration=duration)
-                vals.append(r.deformation_energy)
-                lines.append(f"{test.name},{d:g},{r.deformation_energy:.6g},{r.deformation_energy / r.E_K0:.6g}")
-            print(f"  {test.name}: " + ", ".join(f"delta {d:g}: {v:.3f} J" for d, v in zip(args.decrement, vals)))
-        (out / "decrement_sensitivity.csv").write_text("\n".join(lines) + "\n")
-        print(out / "decrement_sensitivity.csv")
+        table, csv = cs.decrement_sensitivity(args.decrement)
+        for name, vals in table.items():
+            print(f"  {name}: " + ", ".join(f"delta {d:g}: {v:.3f} J" for d, v in zip(args.decrement, vals)))
+        print(csv)
     return 0
 
 

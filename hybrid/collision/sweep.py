@@ -1,0 +1,96 @@
+"""Collision tests as a resumable set: each test's result file is read back when everything that
+made it is unchanged (hybrid.provenance), else the test is run again; the figures, the decrement
+fit and the decrement sensitivity that `hybrid collide` offers on top."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..provenance import recompute_line, stale_reason
+from . import run_collision
+from .case import dry_twin
+from .report import load_result, plot_energy_ratio, plot_pair, result_file, save_result
+
+
+class CollisionSet:
+    """The tests of one collision case with one tank model, stored in `out`."""
+
+    def __init__(self, case, tests, model, out, duration=None, progress_bar=None):
+        self.case, self.tests, self.model, self.out = case, list(tests), model, Path(out)
+        self.duration, self.progress_bar = duration, progress_bar
+        self.out.mkdir(parents=True, exist_ok=True)
+
+    def _where(self, test, model):
+        label = model if test.wet else "rigid"
+        return (label,) + result_file(self.out, self.case, test, label, self.duration)
+
+    def recompute_line(self):
+        """One line: how many tests are run again because what made their stored result changed."""
+        why = {}
+        for test in self.tests:
+            _, words, prov, path = self._where(test, self.model)
+            reason = None if path.exists() else stale_reason(self.out, words, prov, ".h5")
+            if reason:
+                why[reason] = why.get(reason, 0) + 1
+        return recompute_line("collide", why, len(self.tests))
+
+    def one(self, test, model=None):
+        """(result, read back?) of one test, run and stored if not on disk."""
+        label, _, prov, path = self._where(test, model or self.model)
+        res = load_result(path)
+        if res is not None:
+            return res, True
+        bar = self.progress_bar(test) if (label == "vof" and self.progress_bar) else None
+        progress = None if bar is None else (lambda k, n: (setattr(bar, "total", n), bar.update(k - bar.n)))
+        try:
+            res = run_collision(self.case, test, label, duration=self.duration, progress=progress)
+        finally:
+            if bar is not None:
+                bar.close()
+        save_result(path, res, {"case": str(self.case.path), "test": test.name, "tank_model": label}, prov)
+        return res, False
+
+    def figures(self, results, rows, pair=None):
+        """The force history of one wet test beside its dry twin, and the energy ratios: paths."""
+        out, by = [], {r.test: r for r in results}
+        pair = pair or ("S1-V7" if "S1-V7" in by else None)
+        for r in results:
+            twin = dry_twin(r.test)
+            if twin and (pair is None or r.test == pair) and any(t.name == twin for t in self.case.tests):
+                dry = by.get(twin) or self.one(self.case.test(twin), "rigid")[0]
+                out.append(plot_pair(self.out / f"force_{r.test}_{twin}_{self.model}.png", r, dry))
+                break
+        out.append(plot_energy_ratio(self.out / f"energy_ratio_{self.model}.png", rows, self.case))
+        return out
+
+    def fit_decrement(self, progress=None):
+        """Each wet tank's sloshing decrement on its VOF section after the impact (eq. 12), written
+        to decrement_vof.csv, and the fit delta = c0 + c1 h_w/l_T + c2 u0: (csv path, (c, rms) or
+        the reason there is no fit)."""
+        from .decrement import fit, measure_tests
+
+        runs = measure_tests(self.case, self.tests, progress=progress)
+        lines = ["test,tank,fill_ratio,u0_m_s,speed_loss_m_s,pulse_s,X1_m,X2_m,log_decrement_crests,log_decrement"]
+        lines += [f"{r.test},{r.tank},{r.fill_ratio:g},{r.u0:g},{r.speed_loss:.6g},{r.pulse:.6g},{r.crests[0]:.6g},"
+                  f"{r.crests[1]:.6g},{r.delta_crests:.6g},{r.delta:.6g}" for r in runs]
+        path = self.out / "decrement_vof.csv"
+        path.write_text("\n".join(lines) + "\n")
+        try:
+            return path, fit(runs)
+        except ValueError as e:
+            return path, str(e)
+
+    def decrement_sensitivity(self, decrements):
+        """E_D of each wet test with the linear tanks at each log decrement: ({test: [E_D J]}, csv)."""
+        lines = ["test,log_decrement,E_D_J,E_D_over_E_K0"]
+        table = {}
+        for test in self.tests:
+            if not test.wet:
+                continue
+            table[test.name] = []
+            for d in decrements:
+                r = run_collision(self.case, test, "linear", log_decrement=d, duration=self.duration)
+                table[test.name].append(r.deformation_energy)
+                lines.append(f"{test.name},{d:g},{r.deformation_energy:.6g},{r.deformation_energy / r.E_K0:.6g}")
+        path = self.out / "decrement_sensitivity.csv"
+        path.write_text("\n".join(lines) + "\n")
+        return table, path
