@@ -142,7 +142,7 @@ def cmd_rao(args):
     from .plots import plot_raos
     from .rao import peaks_and_troughs
     from .results import rao_of, rao_table, write_csv
-    from .setup import frequency_domain
+    from .setup import frequency_domain, plane_for_heading
 
     case = load_case(args.case)
     setup = _setup(args, case)
@@ -176,7 +176,7 @@ def cmd_rao(args):
     marks = tank_marks(case, setup.fill, args.heading) if setup.model in ("linear", "vof") else []
     png = plot_raos(out / "rao.png", {f"{args.domain} ({setup.model})": (omegas, rao)}, args.heading,
                     marks, f"{case.name}: {tag}")
-    i = 3 if args.heading % 180 else 4
+    i = 4 if plane_for_heading(args.heading) == "longitudinal" else 3    # the DOF the VOF sections' plane follows
     amp = np.degrees(np.abs(rao[:, i]))
     k = int(np.argmax(amp))
     print(f"{DOFS[i]} RAO maximum {amp[k]:.3f} deg/m at {omegas[k]:.3f} rad/s")
@@ -211,8 +211,7 @@ def _multisine_rao(args, case, setup, omegas, out):
 
 
 def cmd_tanks(args):
-    from .tanks import TankGeometry
-    from .tanks.linear import LinearTank
+    from .tanks.linear import sloshing_summary
 
     case = load_case(args.case)
     if not case.tanks:
@@ -224,14 +223,9 @@ def cmd_tanks(args):
     print("natural frequencies of the first sloshing modes, rad/s (linear theory, w^2 = g k tanh k h, k = pi / l)")
     print(f"{'filling':>8s} {'transverse':>11s} " + " ".join(f"{'long. ' + n:>13s}" for n in names)
           + f" {'GM loss (m)':>12s}")
-    for f in fills:
-        tanks = [LinearTank(TankGeometry(s, f, case.hull.draught, tuple(case.reference_point)), g=case.g)
-                 for s in case.tanks]
-        trans = {round(tk.natural_frequencies[0], 4) for tk in tanks}
-        loss = sum(s.liquid_density * s.length * s.breadth**3 / 12 for s in case.tanks) / (
-            case.rho * case.hull.displacement)
-        print(f"{100 * f:7.0f}% {'/'.join(f'{w:.3f}' for w in sorted(trans)):>11s} "
-              + " ".join(f"{tk.natural_frequencies[1]:13.3f}" for tk in tanks) + f" {loss:12.2f}")
+    for f, trans, longitudinal, loss in sloshing_summary(case, fills):
+        print(f"{100 * f:7.0f}% {'/'.join(f'{w:.3f}' for w in trans):>11s} "
+              + " ".join(f"{w:13.3f}" for w in longitudinal) + f" {loss:12.2f}")
     return 0
 
 

@@ -215,3 +215,19 @@ class LinearTank(TankBase):
         # the transverse plane's x is ship y: its wall x = -L/2 is starboard; port is the other wall,
         # where odd modes have the opposite sign
         return {"eta_port_m": -float(np.sum(t.a)), "eta_aft_m": float(np.sum(lg.a))}
+
+
+def sloshing_summary(case, fills):
+    """Per filling: (fill, the distinct first transverse natural frequencies, each tank's first
+    longitudinal one (rad/s), the free-surface GM loss (m): sum rho_l l b^3 / 12 over rho V)."""
+    from . import TankGeometry
+
+    out = []
+    for f in fills:
+        tanks = [LinearTank(TankGeometry(s, f, case.hull.draught, tuple(case.reference_point)), g=case.g)
+                 for s in case.tanks]
+        trans = sorted({round(tk.natural_frequencies[0], 4) for tk in tanks})
+        loss = sum(s.liquid_density * s.length * s.breadth**3 / 12 for s in case.tanks) / (
+            case.rho * case.hull.displacement)
+        out.append((f, trans, [tk.natural_frequencies[1] for tk in tanks], loss))
+    return out
