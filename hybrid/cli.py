@@ -139,40 +139,33 @@ def cmd_run(args):
 
 
 def cmd_rao(args):
+    from .compare import tank_marks
+    from .curves import rao_curve
     from .plots import plot_raos
     from .rao import peaks_and_troughs
-    from .results import rao_of, rao_table, write_csv
-    from .setup import frequency_domain, plane_for_heading
+    from .results import rao_table, write_csv
+    from .setup import plane_for_heading
 
     case = load_case(args.case)
     setup = _setup(args, case)
-    omegas = _omega_grid(args.omega)
     tag = f"{args.domain}_{setup.model}" + ("" if setup.fill is None else f"_fill{100 * setup.fill:.0f}")
     out = Path(args.out) if args.out else _out_dir(case, None) / f"rao_{tag}"
     out.mkdir(parents=True, exist_ok=True)
-    coherence = None
-    if args.domain == "freq":
-        rao = frequency_domain(setup, omegas, args.heading)
-    elif args.domain == "multisine":
-        omegas, rao, coherence = _multisine_rao(args, case, setup, omegas, out)
-    else:
-        from .sweep import RunSpec, run_sweep
-
-        specs = [RunSpec(float(w), setup.model, setup.fill, args.heading, args.amplitude, args.tank_damping, args.gamma,
-                         start=args.start) for w in omegas]
-        res = run_sweep(case.path, specs, out, jobs=args.jobs, scheduler=args.scheduler, progress=not args.quiet,
-                        desc="RAO (time domain)")
-        rao = np.array([rao_of(r) for r in res])
-        unsettled = [f"{r['omega_rad_s']:.3g}" for r in res if not r["settled"]]
-        if unsettled:
-            print(f"warning: not settled within max_duration at omega = {', '.join(unsettled)} rad/s", file=sys.stderr)
+    try:
+        omegas, rao, coherence, unsettled = rao_curve(
+            setup, args.domain, _omega_grid(args.omega), out, heading_deg=args.heading, amplitude=args.amplitude,
+            tank_damping_ratio=args.tank_damping, roll_damping_ratio=args.gamma, start=args.start, jobs=args.jobs,
+            scheduler=args.scheduler, progress=not args.quiet, hs=args.hs, periods=args.periods)
+    except ValueError as e:
+        raise CaseError(str(e)) from None
+    if unsettled:
+        print(f"warning: not settled within max_duration at omega = {', '.join(f'{w:.3g}' for w in unsettled)} rad/s",
+              file=sys.stderr)
     header, rows = rao_table(omegas, rao)
     if coherence is not None:
         header += [f"{d}_coherence" for d in DOFS]
         rows = [row + list(c) for row, c in zip(rows, coherence)]
     write_csv(out / "rao.csv", header, rows)
-    from .compare import tank_marks
-
     marks = tank_marks(case, setup.fill, args.heading) if setup.model in ("linear", "vof") else []
     png = plot_raos(out / "rao.png", {f"{args.domain} ({setup.model})": (omegas, rao)}, args.heading,
                     marks, f"{case.name}: {tag}")
@@ -186,28 +179,6 @@ def cmd_rao(args):
     print(png)
     print(out / "rao.csv")
     return 0
-
-
-def _multisine_rao(args, case, setup, omegas, out):
-    """One run in a periodic white-noise sea whose harmonics are 2 pi / period apart, period from
-    the --omega grid's spacing, over the grid's range: its cross-spectral RAO at the harmonics, and
-    the coherence over the analysed periods."""
-    from .sweep import MultisineSpec, run_sweep
-
-    if args.hs is not None and not args.hs > 0:
-        raise CaseError(f"--hs {args.hs}: the significant wave height must be positive, in m")
-    if args.periods < 1:
-        raise CaseError(f"--periods {args.periods}: give at least one period to analyse")
-    dw = float(omegas[1] - omegas[0])
-    spec = MultisineSpec.on_grid(dw, float(omegas[0]), float(omegas[-1]), setup.ship.database.omega,
-                                 hs=args.hs or 4.0, periods=args.periods, model=setup.model, fill=setup.fill,
-                                 heading_deg=args.heading, damping_ratio=args.tank_damping, gamma=args.gamma)
-    if not args.quiet:
-        print(f"multisine: {spec.harmonics().size} harmonics {dw:.4g} rad/s apart (period {spec.period:.1f} s), "
-              f"Hs {spec.hs:g} m, {spec.duration:.0f} s simulated")
-    (r,) = run_sweep(case.path, [spec], out, jobs=1, scheduler=args.scheduler, progress=not args.quiet,
-                     desc="RAO (multisine)")
-    return spec.curve(r)
 
 
 def cmd_tanks(args):
