@@ -179,7 +179,7 @@ def time_check_table(run_dir):
     """Markdown: the roll at the time-check points against the sub-step cap, and the cost."""
     pts, cells, caps = TIME_CHECK
     out = [f"| fill | omega (rad/s) | sub-step cap | roll (deg/m) | change from the finest cap | sub-steps per "
-           "simulated s | CPU (s) |", "|---|---|---|---:|---:|---:|---:|"]
+           "simulated s |", "|---|---|---|---:|---:|---:|"]
     for fill, w in pts:
         recs = [done(run_dir, coupled_spec(w, fill, cells, cap)) for cap in caps]
         finest = recs[-1]
@@ -190,7 +190,7 @@ def time_check_table(run_dir):
             change = "-" if finest is None else f"{100 * (v - _roll_deg(finest)) / _roll_deg(finest):+.2f} %"
             label = "none (CFL, body force)" if cap is None else f"{cap:g} s"
             out.append(f"| {100 * fill:.0f} % | {w:.2f} | {label} | {v:.4f}{'' if r['settled'] else '*'} | {change} | "
-                       f"{r['vof_substeps'] / r['duration_s'] / 2:.1f} | {r['cpu_time_s']:.0f} |")
+                       f"{r['vof_substeps'] / r['duration_s'] / 2:.1f} |")
     out += ["", f"Grid {cells[0]} x {cells[1]}; sub-steps per simulated second of one section (two sections "
             "per run); the coupling step is 0.1 s."]
     return "\n".join(out) + "\n"
