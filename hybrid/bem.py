@@ -143,3 +143,15 @@ def bem_database(case: Case, *, force=False, progress=True):
     db.check()
     return db, path, True
 
+
+def bem_summary(db, case, computed=True):
+    """What `hybrid bem` prints of a database: panels, displacement and GM, the BEM's cost."""
+    m = db.meta
+    return [f"hull panels {m.get('hull_panels')}, lid panels {m.get('lid_panels')}, "
+            f"bilge radius {float(m.get('bilge_radius_m', 'nan')):.3f} m",
+            f"displacement {db.displaced_volume:.1f} m^3 (case: {case.hull.displacement:.1f}), "
+            f"GM {float(m.get('gm_transverse_m', 'nan')):.3f} m",
+            f"BEM wall time {float(m.get('bem_wall_time_s', 'nan')):.1f} s "
+            f"({float(m.get('bem_seconds_per_frequency', 'nan')):.2f} s per frequency)"
+            + ("" if computed else " [cached: no BEM work done now]")]
+

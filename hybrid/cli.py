@@ -1,14 +1,12 @@
 """The `hybrid` command line: one subcommand per job, each on a case file."""
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from irf import DOFS
-
+from .arguments import build_parser
 from .case import CaseError, load_case
 
 
@@ -19,18 +17,11 @@ def _out_dir(case, out):
 
 
 def cmd_bem(args):
-    from .bem import bem_database
+    from .bem import bem_database, bem_summary
 
     case = load_case(args.case)
     db, path, computed = bem_database(case, force=args.force, progress=not args.quiet)
-    m = db.meta
-    print(f"hull panels {m.get('hull_panels')}, lid panels {m.get('lid_panels')}, "
-          f"bilge radius {float(m.get('bilge_radius_m', 'nan')):.3f} m")
-    print(f"displacement {db.displaced_volume:.1f} m^3 (case: {case.hull.displacement:.1f}), "
-          f"GM {float(m.get('gm_transverse_m', 'nan')):.3f} m")
-    print(f"BEM wall time {float(m.get('bem_wall_time_s', 'nan')):.1f} s "
-          f"({float(m.get('bem_seconds_per_frequency', 'nan')):.2f} s per frequency)"
-          + ("" if computed else " [cached: no BEM work done now]"))
+    print("\n".join(bem_summary(db, case, computed)))
     print(path)
 
 
@@ -126,12 +117,7 @@ def cmd_run(args):
         print(f"error: {e}; the steps done so far are in {out}", file=sys.stderr)
         return 3
     bar.close()
-    for i, d in enumerate(DOFS):
-        amp = abs(res.rao[i]) * (np.degrees(1.0) if i >= 3 else 1.0)
-        unit = "deg/m" if i >= 3 else "m/m"
-        print(f"  {d:5s} {amp:10.4g} {unit:5s} phase {np.degrees(np.angle(res.rao[i])):7.1f} deg")
-    print(f"settled: {res.settled} (window-to-window change {100 * res.change:.3f} %), {res.duration:.0f} s "
-          f"simulated in {res.wall_time:.1f} s")
+    print("\n".join(res.summary_lines()))
     if args.plot:
         print(plot_run(out.with_suffix(".png"), res.history, f"{case.name}, omega {args.omega:g} rad/s"))
     print(out)
@@ -139,12 +125,7 @@ def cmd_run(args):
 
 
 def cmd_rao(args):
-    from .compare import tank_marks
-    from .curves import rao_curve
-    from .plots import plot_raos
-    from .rao import peaks_and_troughs
-    from .results import rao_table, write_csv
-    from .setup import plane_for_heading
+    from .curves import rao_curve, write_curve
 
     case = load_case(args.case)
     setup = _setup(args, case)
@@ -161,23 +142,9 @@ def cmd_rao(args):
     if unsettled:
         print(f"warning: not settled within max_duration at omega = {', '.join(f'{w:.3g}' for w in unsettled)} rad/s",
               file=sys.stderr)
-    header, rows = rao_table(omegas, rao)
-    if coherence is not None:
-        header += [f"{d}_coherence" for d in DOFS]
-        rows = [row + list(c) for row, c in zip(rows, coherence)]
-    write_csv(out / "rao.csv", header, rows)
-    marks = tank_marks(case, setup.fill, args.heading) if setup.model in ("linear", "vof") else []
-    png = plot_raos(out / "rao.png", {f"{args.domain} ({setup.model})": (omegas, rao)}, args.heading,
-                    marks, f"{case.name}: {tag}")
-    i = 4 if plane_for_heading(args.heading) == "longitudinal" else 3    # the DOF the VOF sections' plane follows
-    amp = np.degrees(np.abs(rao[:, i]))
-    k = int(np.argmax(amp))
-    print(f"{DOFS[i]} RAO maximum {amp[k]:.3f} deg/m at {omegas[k]:.3f} rad/s")
-    peaks, troughs = peaks_and_troughs(omegas, amp)
-    for label, items in (("peaks", peaks), ("troughs", troughs)):
-        print(f"{DOFS[i]} {label}: " + ("; ".join(f"{v:.3f} deg/m at {w:.3f} rad/s" for w, v in items) or "none inside the range"))
-    print(png)
-    print(out / "rao.csv")
+    lines, files = write_curve(out, setup, omegas, rao, coherence, args.heading, f"{args.domain} ({setup.model})",
+                               f"{case.name}: {tag}")
+    print("\n".join(lines + [str(f) for f in files]))
     return 0
 
 
@@ -201,7 +168,7 @@ def cmd_tanks(args):
 
 
 def cmd_compare(args):
-    from .compare import compare
+    from .compare import compare, grid_study_line, table_lines
 
     case = load_case(args.case)
     out = Path(args.out) if args.out else _out_dir(case, None) / ("compare_quick" if args.quick else "compare")
@@ -211,27 +178,12 @@ def cmd_compare(args):
                               headings=tuple(args.seas or ("beam", "head")))
     except ValueError as e:
         raise CaseError(str(e)) from None
-    print(f"{'seas':5s} {'dof':5s} {'fill':>5s} {'way':10s} {'kind':6s} {'omega':>7s} {'deg/m':>7s}")
-    unsettled = False
-    for seas, dof, fill, way, kind, w, a, settled in table:
-        if a > 1e-3:
-            unsettled |= not settled
-            print(f"{seas:5s} {dof:5s} {100 * fill:4.0f}% {way:10s} {kind:6s} {w:7.3f} {a:7.3f}{'' if settled else ' *'}")
-    if unsettled:
-        print("* from runs that did not settle within their longest duration: the amplitude of the last "
-              "Fourier window of a run still beating")
+    print("\n".join(table_lines(table)))
     if "beam" in (args.seas or ("beam",)):
-        from .compare import QUICK
-        from .grid_convergence import grid_note, load_study
-
-        cells = QUICK["cells"] if args.quick else case.tank_model.vof_cells
-        note = grid_note(load_study(case.grid_study_path), cells)
+        note = grid_study_line(case, args.quick)
         if note:
-            print(f"{note} (roll in 1 m beam waves; {case.grid_study_path.name})")
-    for p in pngs:
-        print(p)
-    print(out / "curves.csv")
-    print(out / "peaks.csv")
+            print(note)
+    print("\n".join(str(p) for p in [*pngs, out / "curves.csv", out / "peaks.csv"]))
     return 0
 
 
@@ -265,129 +217,24 @@ def cmd_collide(args):
     for png in cs.figures(results, rows, args.pair):
         print(png)
     if args.fit_decrement:
-        print("sloshing decrement of each wet tank on its VOF section after the impact (eq. 12):")
-        csv, fitted = cs.fit_decrement(progress=lambda r: print(
-            f"  {r.test:7s} {r.tank:4s} h_w/l_T {r.fill_ratio:.2f} u0 {r.u0:.1f} m/s: speed loss {r.speed_loss:.3f} m/s "
-            f"over {r.pulse:.3f} s, crests {1e3 * r.crests[0]:.1f} / {1e3 * r.crests[1]:.1f} mm (delta {r.delta_crests:.3f}), "
-            f"delta from the energy {r.delta:.3f}"))
-        if isinstance(fitted, str):
-            print(f"fit: {fitted}")
-        else:
-            (c, rms) = fitted
-            print(f"fit: delta = {c[0]:.3f} + {c[1]:.3f} h_w/l_T + {c[2]:.3f} u0 (rms residual {rms:.3f}); "
-                  f"[sloshing] log_decrement_fit = [{c[0]:.4g}, {c[1]:.4g}, {c[2]:.4g}]")
-        print(csv)
+        print(cs.fit_decrement(say=print))
     if args.decrement:
-        print("sensitivity of E_D to the log decrement (linear tanks):")
-        table, csv = cs.decrement_sensitivity(args.decrement)
-        for name, vals in table.items():
-            print(f"  {name}: " + ", ".join(f"delta {d:g}: {v:.3f} J" for d, v in zip(args.decrement, vals)))
-        print(csv)
+        print(cs.decrement_sensitivity(args.decrement, say=print))
     return 0
 
 
-def build_parser():
-    p = argparse.ArgumentParser(prog="hybrid", description=(
-        "Ship motions in waves coupled with tank sloshing: BEM coefficients, retardation functions, "
-        "Cummins time domain with VOF tanks, frequency-domain RAOs."))
-    sub = p.add_subparsers(dest="command", metavar="COMMAND")
-    b = sub.add_parser("bem", help="run Capytaine for the case's hull (cached next to the case)")
-    b.add_argument("case", help="case file (TOML), e.g. cases/fpso.toml")
-    b.add_argument("--force", action="store_true", help="recompute even if the cache matches")
-    b.add_argument("--quiet", action="store_true", help="no progress bar")
-    b.set_defaults(func=cmd_bem)
-    r = sub.add_parser("irf", help="retardation functions, A(inf) and diagnostics (HDF5 + PNG)")
-    r.add_argument("case")
-    r.add_argument("--correction", choices=("none", "kim", "fit"), help="override the case's [irf] correction")
-    r.add_argument("--out", help="output folder (default results/CASE_NAME)")
-    r.add_argument("--quiet", action="store_true")
-    r.set_defaults(func=cmd_irf)
-    k = sub.add_parser("tank", help="one VOF tank under a prescribed motion (HDF5, CSV, plot)")
-    k.add_argument("tank", help="tank file (TOML), e.g. cases/tank_sway.toml")
-    k.add_argument("--out", help="HDF5 results (default results/tank/NAME.h5)")
-    k.add_argument("--csv", help="also write the time series as CSV")
-    k.add_argument("--plot", action="store_true", help="PNG of elevations, loads and snapshots")
-    k.add_argument("--quiet", action="store_true")
-    k.set_defaults(func=cmd_tank)
-
-    def tank_options(q, damping=True):
-        q.add_argument("--fill-fraction", "--fill", dest="fill", type=float,
-                       help="filling, a fraction of the tank height (default: the case's first)")
-        q.add_argument("--tank", choices=("none", "rigid", "linear", "vof"), help="tank model (default: the case's)")
-        q.add_argument("--heading", type=float, default=90.0, help="deg, direction waves travel to: 90 beam, 180 head")
-        q.add_argument("--amplitude", type=float, help="wave amplitude, m (default: the case's)")
-        q.add_argument("--roll-damping-ratio", "--gamma", dest="gamma", type=float,
-                       help="roll damping ratio, a fraction of critical (default: the case's)")
-        if damping:
-            q.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping", type=float,
-                           help="damping ratio of the linear sloshing modes, a fraction of critical")
-        q.add_argument("--out", help="output path")
-        q.add_argument("--quiet", action="store_true")
-        q.add_argument("--start", choices=("rest", "periodic"), default="rest",
-                       help="time domain: from rest with the wave ramped up (default), or on the linear "
-                            "frequency-domain solution (ship, radiation memory, tanks) with the full wave")
-
-    u = sub.add_parser("run", help="one regular-wave run of the ship with its tanks (HDF5)")
-    u.add_argument("case")
-    u.add_argument("--omega", type=float, required=True, help="wave frequency, rad/s")
-    u.add_argument("--plot", action="store_true", help="PNG of the time histories")
-    tank_options(u)
-    u.set_defaults(func=cmd_run)
-    a = sub.add_parser("rao", help="RAOs in the time domain (one run per frequency) or the frequency domain")
-    a.add_argument("case")
-    a.add_argument("--domain", choices=("time", "freq", "multisine"), default="freq",
-                   help="time: one regular-wave run per frequency; multisine: one run in a periodic white-noise "
-                        "sea on the grid's spacing, its cross-spectral RAO and coherence")
-    a.add_argument("--omega", default="0.3:1.2:19", help="START:STOP:N in rad/s (default 0.3:1.2:19)")
-    a.add_argument("--hs", type=float, help="multisine: significant wave height, m (default 4)")
-    a.add_argument("--periods", type=int, default=2, help="multisine: periods analysed after 200 s (default 2)")
-    a.add_argument("--jobs", type=int, default=1, help="parallel processes for the time domain")
-    a.add_argument("--scheduler", help="address of a Dask distributed scheduler to run the time domain on "
-                                       "(pip install dask[distributed])")
-    tank_options(a)
-    a.set_defaults(func=cmd_rao)
-    c = sub.add_parser("compare", help="RAOs per filling four ways: FD frozen, FD linear, TD linear, "
-                                        "TD VOF; and TD VOF from one multisine run")
-    c.add_argument("case")
-    c.add_argument("--fill-fraction", "--fill", dest="fill", type=float, action="append",
-                   help="filling, a fraction of the tank height (repeatable; default the case's)")
-    c.add_argument("--quick", action="store_true", help="coarse VOF grids and about 12 frequencies")
-    c.add_argument("--seas", action="append", choices=("beam", "head"), help="default both")
-    c.add_argument("--amplitude", type=float, help="wave amplitude of the time-domain runs, m")
-    c.add_argument("--jobs", type=int, default=1)
-    c.add_argument("--scheduler", help="Dask scheduler address")
-    c.add_argument("--out")
-    c.add_argument("--quiet", action="store_true")
-    c.set_defaults(func=cmd_compare)
-    n = sub.add_parser("tanks", help="natural frequencies of the tanks (seed 002 Table I) and the free-surface GM loss")
-    n.add_argument("case")
-    n.add_argument("--fill-fraction", "--fill", dest="fill", type=float, action="append",
-                   help="filling, a fraction of the tank height (repeatable; default the case's)")
-    n.set_defaults(func=cmd_tanks)
-    x = sub.add_parser("collide", help="ship collision tests with sloshing (seed 000): table, histories, figures")
-    x.add_argument("case", help="collision case file, e.g. cases/tabri_collision.toml")
-    x.add_argument("--tank", choices=("linear", "vof", "rigid"), default="linear",
-                   help="the striking ship's tanks in the wet tests (dry tests always carry fixed masses)")
-    x.add_argument("--test", action="append", help="test name (repeatable; default all)")
-    x.add_argument("--duration", type=float, help="s simulated from first contact (default the case's)")
-    x.add_argument("--decrement", type=float, nargs="+", help="log decrements for a sensitivity run of E_D (linear)")
-    x.add_argument("--fit-decrement", action="store_true",
-                   help="measure each wet tank's sloshing decrement on a VOF section and fit delta(h_w/l_T, u0)")
-    x.add_argument("--pair", help="wet test whose force figure to draw with its dry twin (default the first)")
-    x.add_argument("--out", help="output folder (default results/CASE_NAME)")
-    x.add_argument("--quiet", action="store_true")
-    x.set_defaults(func=cmd_collide)
-    return p
+COMMANDS = {"bem": cmd_bem, "irf": cmd_irf, "tank": cmd_tank, "run": cmd_run, "rao": cmd_rao,
+            "compare": cmd_compare, "tanks": cmd_tanks, "collide": cmd_collide}
 
 
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
-    if not getattr(args, "func", None):
+    if not getattr(args, "command", None):
         parser.print_help()
         return 0
     try:
-        return args.func(args) or 0
+        return COMMANDS[args.command](args) or 0
     except CaseError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -146,3 +146,28 @@ def write_outputs(case, curves, fills, out, headings):
         for row in table:
             f.write(f"{row[0]},{row[1]},{row[2]:g},{row[3]},{row[4]},{row[5]:.4f},{row[6]:.4f},{int(row[7])}\n")
     return lines, table
+
+
+def table_lines(table):
+    """The printed table of peaks and troughs (compare()'s rows), runs not settled marked *."""
+    out = [f"{'seas':5s} {'dof':5s} {'fill':>5s} {'way':10s} {'kind':6s} {'omega':>7s} {'deg/m':>7s}"]
+    unsettled = False
+    for seas, dof, fill, way, kind, w, a, settled in table:
+        if a > 1e-3:
+            unsettled |= not settled
+            out.append(f"{seas:5s} {dof:5s} {100 * fill:4.0f}% {way:10s} {kind:6s} {w:7.3f} {a:7.3f}"
+                       f"{'' if settled else ' *'}")
+    if unsettled:
+        out.append("* from runs that did not settle within their longest duration: the amplitude of the last "
+                   "Fourier window of a run still beating")
+    return out
+
+
+def grid_study_line(case, quick):
+    """How far the VOF grid of this compare is from the grid study's converged roll, or None."""
+    from .grid_convergence import grid_note, load_study
+
+    cells = QUICK["cells"] if quick else case.tank_model.vof_cells
+    note = grid_note(load_study(case.grid_study_path), cells)
+    return None if note is None else f"{note} (roll in 1 m beam waves; {case.grid_study_path.name})"
+

@@ -5,8 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .results import rao_of
-from .setup import frequency_domain
+from irf import DOFS
+
+from .rao import peaks_and_troughs
+from .results import rao_of, rao_table, write_csv
+from .setup import frequency_domain, plane_for_heading
 from .sweep import MultisineSpec, RunSpec, run_sweep
 
 
@@ -40,3 +43,30 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, t
     res = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
                     desc="RAO (time domain)")
     return omegas, np.array([rao_of(r) for r in res]), None, [r["omega_rad_s"] for r in res if not r["settled"]]
+
+
+def write_curve(out, setup, omegas, rao, coherence, heading_deg, label, title):
+    """rao.csv (amplitude and phase per DOF, and the coherence if any) and rao.png of a curve, and
+    the lines that say its largest value, peaks and troughs in the DOF the tanks' plane follows:
+    (lines, [png, csv])."""
+    from .compare import tank_marks
+    from .plots import plot_raos
+
+    header, rows = rao_table(omegas, rao)
+    if coherence is not None:
+        header += [f"{d}_coherence" for d in DOFS]
+        rows = [row + list(c) for row, c in zip(rows, coherence)]
+    csv = out / "rao.csv"
+    write_csv(csv, header, rows)
+    marks = tank_marks(setup.case, setup.fill, heading_deg) if setup.model in ("linear", "vof") else []
+    png = plot_raos(out / "rao.png", {label: (omegas, rao)}, heading_deg, marks, title)
+    i = 4 if plane_for_heading(heading_deg) == "longitudinal" else 3    # the DOF the VOF sections' plane follows
+    amp = np.degrees(np.abs(rao[:, i]))
+    k = int(np.argmax(amp))
+    lines = [f"{DOFS[i]} RAO maximum {amp[k]:.3f} deg/m at {omegas[k]:.3f} rad/s"]
+    peaks, troughs = peaks_and_troughs(omegas, amp)
+    for name, items in (("peaks", peaks), ("troughs", troughs)):
+        lines.append(f"{DOFS[i]} {name}: "
+                     + ("; ".join(f"{v:.3f} deg/m at {w:.3f} rad/s" for w, v in items) or "none inside the range"))
+    return lines, [png, csv]
+

@@ -32,6 +32,17 @@ class RegularResult:
                 "window_change": self.change, "duration_s": self.duration, **(self.cost or {}),
                 "wall_time_s": self.wall_time}
 
+    def summary_lines(self):
+        """The RAO per DOF (m/m, deg/m) with its phase, and whether the run settled."""
+        out = []
+        for i, d in enumerate(DOFS):
+            amp = abs(self.rao[i]) * (180 / math.pi if i in ROTATIONS else 1.0)
+            unit = "deg/m" if i in ROTATIONS else "m/m"
+            out.append(f"  {d:5s} {amp:10.4g} {unit:5s} phase {math.degrees(np.angle(self.rao[i])):7.1f} deg")
+        out.append(f"settled: {self.settled} (window-to-window change {100 * self.change:.3f} %), "
+                   f"{self.duration:.0f} s simulated in {self.wall_time:.1f} s")
+        return out
+
     @classmethod
     def from_json(cls, d):
         cost = {k: d[k] for k in d if k.startswith(("time_", "cpu_time", "vof_substeps"))}

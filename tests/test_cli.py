@@ -136,7 +136,7 @@ def test_mesh_file_hull_with_symmetries(tmp_path):
 
 
 def test_the_project_names_of_flags_and_their_older_names_are_one_option():
-    from hybrid.cli import build_parser
+    from hybrid.arguments import build_parser
 
     p = build_parser()
     new = p.parse_args(["rao", "c.toml", "--fill-fraction", "0.37", "--roll-damping-ratio", "0.2",

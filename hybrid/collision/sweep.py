@@ -62,35 +62,44 @@ class CollisionSet:
         out.append(plot_energy_ratio(self.out / f"energy_ratio_{self.model}.png", rows, self.case))
         return out
 
-    def fit_decrement(self, progress=None):
+    def fit_decrement(self, say=print):
         """Each wet tank's sloshing decrement on its VOF section after the impact (eq. 12), written
-        to decrement_vof.csv, and the fit delta = c0 + c1 h_w/l_T + c2 u0: (csv path, (c, rms) or
-        the reason there is no fit)."""
+        to decrement_vof.csv, and the fit delta = c0 + c1 h_w/l_T + c2 u0, each said as it comes;
+        returns the csv's path."""
         from .decrement import fit, measure_tests
 
-        runs = measure_tests(self.case, self.tests, progress=progress)
+        say("sloshing decrement of each wet tank on its VOF section after the impact (eq. 12):")
+        runs = measure_tests(self.case, self.tests, progress=lambda r: say(
+            f"  {r.test:7s} {r.tank:4s} h_w/l_T {r.fill_ratio:.2f} u0 {r.u0:.1f} m/s: speed loss {r.speed_loss:.3f} "
+            f"m/s over {r.pulse:.3f} s, crests {1e3 * r.crests[0]:.1f} / {1e3 * r.crests[1]:.1f} mm (delta "
+            f"{r.delta_crests:.3f}), delta from the energy {r.delta:.3f}"))
         lines = ["test,tank,fill_ratio,u0_m_s,speed_loss_m_s,pulse_s,X1_m,X2_m,log_decrement_crests,log_decrement"]
         lines += [f"{r.test},{r.tank},{r.fill_ratio:g},{r.u0:g},{r.speed_loss:.6g},{r.pulse:.6g},{r.crests[0]:.6g},"
                   f"{r.crests[1]:.6g},{r.delta_crests:.6g},{r.delta:.6g}" for r in runs]
         path = self.out / "decrement_vof.csv"
         path.write_text("\n".join(lines) + "\n")
         try:
-            return path, fit(runs)
+            c, rms = fit(runs)
+            say(f"fit: delta = {c[0]:.3f} + {c[1]:.3f} h_w/l_T + {c[2]:.3f} u0 (rms residual {rms:.3f}); "
+                f"[sloshing] log_decrement_fit = [{c[0]:.4g}, {c[1]:.4g}, {c[2]:.4g}]")
         except ValueError as e:
-            return path, str(e)
+            say(f"fit: {e}")
+        return path
 
-    def decrement_sensitivity(self, decrements):
-        """E_D of each wet test with the linear tanks at each log decrement: ({test: [E_D J]}, csv)."""
+    def decrement_sensitivity(self, decrements, say=print):
+        """E_D of each wet test with the linear tanks at each log decrement, said a test a line and
+        written to decrement_sensitivity.csv; returns its path."""
+        say("sensitivity of E_D to the log decrement (linear tanks):")
         lines = ["test,log_decrement,E_D_J,E_D_over_E_K0"]
-        table = {}
         for test in self.tests:
             if not test.wet:
                 continue
-            table[test.name] = []
+            vals = []
             for d in decrements:
                 r = run_collision(self.case, test, "linear", log_decrement=d, duration=self.duration)
-                table[test.name].append(r.deformation_energy)
+                vals.append(r.deformation_energy)
                 lines.append(f"{test.name},{d:g},{r.deformation_energy:.6g},{r.deformation_energy / r.E_K0:.6g}")
+            say(f"  {test.name}: " + ", ".join(f"delta {d:g}: {v:.3f} J" for d, v in zip(decrements, vals)))
         path = self.out / "decrement_sensitivity.csv"
         path.write_text("\n".join(lines) + "\n")
-        return table, path
+        return path

@@ -1,0 +1,99 @@
+"""The `hybrid` command line's grammar: the subcommands, their arguments, units and defaults
+(hybrid.cli runs them)."""
+from __future__ import annotations
+
+import argparse
+
+
+def build_parser():
+    p = argparse.ArgumentParser(prog="hybrid", description=(
+        "Ship motions in waves coupled with tank sloshing: BEM coefficients, retardation functions, "
+        "Cummins time domain with VOF tanks, frequency-domain RAOs."))
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    b = sub.add_parser("bem", help="run Capytaine for the case's hull (cached next to the case)")
+    b.add_argument("case", help="case file (TOML), e.g. cases/fpso.toml")
+    b.add_argument("--force", action="store_true", help="recompute even if the cache matches")
+    b.add_argument("--quiet", action="store_true", help="no progress bar")
+    b.set_defaults(command="bem")
+    r = sub.add_parser("irf", help="retardation functions, A(inf) and diagnostics (HDF5 + PNG)")
+    r.add_argument("case")
+    r.add_argument("--correction", choices=("none", "kim", "fit"), help="override the case's [irf] correction")
+    r.add_argument("--out", help="output folder (default results/CASE_NAME)")
+    r.add_argument("--quiet", action="store_true")
+    r.set_defaults(command="irf")
+    k = sub.add_parser("tank", help="one VOF tank under a prescribed motion (HDF5, CSV, plot)")
+    k.add_argument("tank", help="tank file (TOML), e.g. cases/tank_sway.toml")
+    k.add_argument("--out", help="HDF5 results (default results/tank/NAME.h5)")
+    k.add_argument("--csv", help="also write the time series as CSV")
+    k.add_argument("--plot", action="store_true", help="PNG of elevations, loads and snapshots")
+    k.add_argument("--quiet", action="store_true")
+    k.set_defaults(command="tank")
+
+    def tank_options(q, damping=True):
+        q.add_argument("--fill-fraction", "--fill", dest="fill", type=float,
+                       help="filling, a fraction of the tank height (default: the case's first)")
+        q.add_argument("--tank", choices=("none", "rigid", "linear", "vof"), help="tank model (default: the case's)")
+        q.add_argument("--heading", type=float, default=90.0, help="deg, direction waves travel to: 90 beam, 180 head")
+        q.add_argument("--amplitude", type=float, help="wave amplitude, m (default: the case's)")
+        q.add_argument("--roll-damping-ratio", "--gamma", dest="gamma", type=float,
+                       help="roll damping ratio, a fraction of critical (default: the case's)")
+        if damping:
+            q.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping", type=float,
+                           help="damping ratio of the linear sloshing modes, a fraction of critical")
+        q.add_argument("--out", help="output path")
+        q.add_argument("--quiet", action="store_true")
+        q.add_argument("--start", choices=("rest", "periodic"), default="rest",
+                       help="time domain: from rest with the wave ramped up (default), or on the linear "
+                            "frequency-domain solution (ship, radiation memory, tanks) with the full wave")
+
+    u = sub.add_parser("run", help="one regular-wave run of the ship with its tanks (HDF5)")
+    u.add_argument("case")
+    u.add_argument("--omega", type=float, required=True, help="wave frequency, rad/s")
+    u.add_argument("--plot", action="store_true", help="PNG of the time histories")
+    tank_options(u)
+    u.set_defaults(command="run")
+    a = sub.add_parser("rao", help="RAOs in the time domain (one run per frequency) or the frequency domain")
+    a.add_argument("case")
+    a.add_argument("--domain", choices=("time", "freq", "multisine"), default="freq",
+                   help="time: one regular-wave run per frequency; multisine: one run in a periodic white-noise "
+                        "sea on the grid's spacing, its cross-spectral RAO and coherence")
+    a.add_argument("--omega", default="0.3:1.2:19", help="START:STOP:N in rad/s (default 0.3:1.2:19)")
+    a.add_argument("--hs", type=float, help="multisine: significant wave height, m (default 4)")
+    a.add_argument("--periods", type=int, default=2, help="multisine: periods analysed after 200 s (default 2)")
+    a.add_argument("--jobs", type=int, default=1, help="parallel processes for the time domain")
+    a.add_argument("--scheduler", help="address of a Dask distributed scheduler to run the time domain on "
+                                       "(pip install dask[distributed])")
+    tank_options(a)
+    a.set_defaults(command="rao")
+    c = sub.add_parser("compare", help="RAOs per filling four ways: FD frozen, FD linear, TD linear, "
+                                        "TD VOF; and TD VOF from one multisine run")
+    c.add_argument("case")
+    c.add_argument("--fill-fraction", "--fill", dest="fill", type=float, action="append",
+                   help="filling, a fraction of the tank height (repeatable; default the case's)")
+    c.add_argument("--quick", action="store_true", help="coarse VOF grids and about 12 frequencies")
+    c.add_argument("--seas", action="append", choices=("beam", "head"), help="default both")
+    c.add_argument("--amplitude", type=float, help="wave amplitude of the time-domain runs, m")
+    c.add_argument("--jobs", type=int, default=1)
+    c.add_argument("--scheduler", help="Dask scheduler address")
+    c.add_argument("--out")
+    c.add_argument("--quiet", action="store_true")
+    c.set_defaults(command="compare")
+    n = sub.add_parser("tanks", help="natural frequencies of the tanks (seed 002 Table I) and the free-surface GM loss")
+    n.add_argument("case")
+    n.add_argument("--fill-fraction", "--fill", dest="fill", type=float, action="append",
+                   help="filling, a fraction of the tank height (repeatable; default the case's)")
+    n.set_defaults(command="tanks")
+    x = sub.add_parser("collide", help="ship collision tests with sloshing (seed 000): table, histories, figures")
+    x.add_argument("case", help="collision case file, e.g. cases/tabri_collision.toml")
+    x.add_argument("--tank", choices=("linear", "vof", "rigid"), default="linear",
+                   help="the striking ship's tanks in the wet tests (dry tests always carry fixed masses)")
+    x.add_argument("--test", action="append", help="test name (repeatable; default all)")
+    x.add_argument("--duration", type=float, help="s simulated from first contact (default the case's)")
+    x.add_argument("--decrement", type=float, nargs="+", help="log decrements for a sensitivity run of E_D (linear)")
+    x.add_argument("--fit-decrement", action="store_true",
+                   help="measure each wet tank's sloshing decrement on a VOF section and fit delta(h_w/l_T, u0)")
+    x.add_argument("--pair", help="wet test whose force figure to draw with its dry twin (default the first)")
+    x.add_argument("--out", help="output folder (default results/CASE_NAME)")
+    x.add_argument("--quiet", action="store_true")
+    x.set_defaults(command="collide")
+    return p
