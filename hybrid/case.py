@@ -337,8 +337,9 @@ def load_case(path):
     if log_dec is not None and zeta is not None:
         raise CaseError(f"{path}: [tank_model] give tank_damping_ratio or log_decrement, not both")
     if log_dec is not None:
-        # delta = ln(a_k / a_k+1) = 2 pi zeta / sqrt(1 - zeta^2)
-        zeta = log_dec / math.sqrt(4 * math.pi**2 + log_dec**2)
+        from vof2d.linear import damping_ratio
+
+        zeta = float(damping_ratio(log_dec))
     zeta = 0.05 if zeta is None else zeta
     if zeta >= 1:
         raise CaseError(f"{path}: [tank_model] tank_damping_ratio {zeta} must be < 1 (a fraction of critical)")

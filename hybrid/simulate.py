@@ -22,6 +22,17 @@ from irf import DOFS
 from .ship import CumminsIntegrator, Ship
 
 
+def coupling_step(tanks, dt, s0, guess, trial_with, commit_with):
+    """One step of the staggered scheme above, for any ship integrator: trial_with(load) -> the
+    ship's state at t + dt under the tanks' total load extrapolated to the step's end (guess);
+    every tank advanced from s0 under that predicted motion; commit_with(load) solves the ship's
+    step again with the tanks' new total load and commits it. Returns the tanks' loads (n, 6)."""
+    trial = trial_with(guess)
+    loads = np.array([tank.advance(dt, s0, trial) for tank in tanks])
+    commit_with(loads.sum(axis=0))
+    return loads
+
+
 class RunRecorder:
     """Time histories in memory and, if a path is given, in an HDF5 file written as it goes: a run
     that stops part way leaves a readable file (attribute complete = False)."""
@@ -120,12 +131,20 @@ class CoupledRun:
             integ.commit(integ.step(f_wave))
             c1 = c2 = clock()
         else:
+            marks = []                # the tanks' time lies between the trial and the commit
+
+            def trial_with(load):
+                trial = integ.step(f_wave + load)
+                marks.append(clock())
+                return trial
+
+            def commit_with(load):
+                marks.append(clock())
+                integ.commit(integ.step(f_wave + load))
+
             guess = (2.0 * self._loads[-1] - self._loads[-2]).sum(axis=0)
-            trial = integ.step(f_wave + guess)
-            c1 = clock()
-            loads = np.array([tank.advance(self.dt, s0, trial) for tank in self.tanks])
-            c2 = clock()
-            integ.commit(integ.step(f_wave + loads.sum(axis=0)))
+            loads = coupling_step(self.tanks, self.dt, s0, guess, trial_with, commit_with)
+            c1, c2 = marks
             self._loads = [self._loads[-1], loads]
         x = integ.state.x
         if not np.all(np.isfinite(x)):

@@ -32,6 +32,13 @@ class OddModes:
     psi: np.ndarray
 
 
+def damping_ratio(log_decrement):
+    """zeta of a linear oscillator whose successive peaks fall by exp(-delta):
+    delta = 2 pi zeta / sqrt(1 - zeta^2), so zeta = delta / sqrt(4 pi^2 + delta^2)."""
+    d = float(log_decrement)
+    return d / np.sqrt(4.0 * np.pi**2 + d**2)
+
+
 def odd_modes(breadth, depth, centre_height=0.0, *, g=9.81, modes=60):
     L, h = breadth, depth
     n = np.arange(1, 2 * modes, 2)

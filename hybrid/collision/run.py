@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import RK45
 
+from ..simulate import coupling_step
 from .case import CollisionCase, CollisionTest, ShipModel
 from .contact import FoamContact
 from .ships import ShipBody, cross, rotation
@@ -288,14 +289,17 @@ def _run_with_vof(case, test, system, y0, duration, settings, progress):
 
     for k in range(nsteps):
         deepest = system.contact.deepest
-        pred = load + (load - load_prev)
-        y_pred = step_with(load, pred, y, lambda *a: None)
-        s_pred = _ship_state(system, t + h, y_pred)
-        new = np.zeros(6)
-        for tk in tanks:
-            new += tk.advance(h, s_now, s_pred)
-        system.contact.deepest = deepest
-        y = step_with(load, new, y, rec)
+        done = []
+
+        def trial_with(guess):
+            return _ship_state(system, t + h, step_with(load, guess, y, lambda *a: None))
+
+        def commit_with(total):
+            system.contact.deepest = deepest          # the trial's crush is not the foam's
+            done.append(step_with(load, total, y, rec))
+
+        new = coupling_step(tanks, h, s_now, load + (load - load_prev), trial_with, commit_with).sum(axis=0)
+        y = done[0]
         t += h
         system.external = np.array([new[0], 0.0, new[2], 0.0, new[4], 0.0])
         s_now = _ship_state(system, t, y)

@@ -17,11 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-
-def damping_ratio(log_decrement):
-    """zeta of a linear oscillator whose successive peaks fall by exp(-delta)."""
-    d = float(log_decrement)
-    return d / np.sqrt(4.0 * np.pi**2 + d**2)
+from vof2d.linear import damping_ratio
 
 
 @dataclass(frozen=True)
