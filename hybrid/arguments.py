@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from .case import TANK_MODELS
+
 
 def build_parser():
     p = argparse.ArgumentParser(prog="hybrid", description=(
@@ -32,7 +34,7 @@ def build_parser():
     def tank_options(q, damping=True):
         q.add_argument("--fill-fraction", "--fill", dest="fill", type=float,
                        help="filling, a fraction of the tank height (default: the case's first)")
-        q.add_argument("--tank", choices=("none", "rigid", "linear", "vof"), help="tank model (default: the case's)")
+        q.add_argument("--tank", choices=TANK_MODELS, help="tank model (default: the case's)")
         q.add_argument("--heading", type=float, default=90.0, help="deg, direction waves travel to: 90 beam, 180 head")
         q.add_argument("--amplitude", type=float, help="wave amplitude, m (default: the case's)")
         q.add_argument("--roll-damping-ratio", "--gamma", dest="gamma", type=float,
@@ -85,7 +87,7 @@ def build_parser():
     n.set_defaults(command="tanks")
     x = sub.add_parser("collide", help="ship collision tests with sloshing (seed 000): table, histories, figures")
     x.add_argument("case", help="collision case file, e.g. cases/tabri_collision.toml")
-    x.add_argument("--tank", choices=("linear", "vof", "rigid"), default="linear",
+    x.add_argument("--tank", choices=tuple(m for m in TANK_MODELS if m != "none"), default="linear",
                    help="the striking ship's tanks in the wet tests (dry tests always carry fixed masses)")
     x.add_argument("--test", action="append", help="test name (repeatable; default all)")
     x.add_argument("--duration", type=float, help="s simulated from first contact (default the case's)")

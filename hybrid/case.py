@@ -10,13 +10,14 @@ import hashlib
 import json
 import math
 import tomllib
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 import numpy as np
 
 
 BEM_VERSION = 2      # bump when the BEM front end changes its results: old caches are then redone
+TANK_MODELS = ("none", "rigid", "linear", "vof")   # the one list: case files, flags, hybrid.tanks
 
 
 class CaseError(ValueError):
@@ -228,6 +229,11 @@ class Case:
         return self.path.with_name(self.path.stem + ".grid_study.json")
 
 
+def _default(cls, name):
+    """A dataclass field's default: the one place a case key's default is written."""
+    return next(f.default for f in fields(cls) if f.name == name)
+
+
 def _frequencies(t):
     """omega from a list, or from ranges {start, stop, n}, merged, sorted, unique."""
     parts = []
@@ -304,21 +310,21 @@ def load_case(path):
     disp = hull.displacement
     default_mass = rho * disp if math.isfinite(disp) else ...
     mass = Mass(m.get("mass", float, default_mass, positive=True), m.get("KG", float, positive=True),
-                tuple(m.get("radii_of_gyration", list, positive=True, length=3)), m.get("xg", float, 0.0),
-                m.get("includes_tank_liquid", bool, True))
+                tuple(m.get("radii_of_gyration", list, positive=True, length=3)), m.get("xg", float, _default(Mass, "xg")),
+                m.get("includes_tank_liquid", bool, _default(Mass, "includes_tank_liquid")))
     m.done()
 
     b = root.table("bem")
     bem = Bem(_frequencies(b), tuple(b.get("headings_deg", list, [90.0, 180.0])),
-              b.get("infinite_frequency", bool, True))
+              b.get("infinite_frequency", bool, _default(Bem, "infinite_frequency")))
     b.done()
 
-    i = root.table("irf", None)
-    corr = i.get("correction", str, "kim", choices=("none", "kim", "fit"))
-    irf = IrfSettings(None if corr == "none" else corr, i.get("t_max", float, 200.0, positive=True),
-                      i.get("dt", float, 0.05, positive=True),
-                      i.get("memory", str, "convolution", choices=("convolution", "state_space")),
-                      i.get("added_mass_inf", str, "ogilvie", choices=("ogilvie", "direct")))
+    i, di = root.table("irf", None), IrfSettings()     # di: the defaults, written once, in the dataclass
+    corr = i.get("correction", str, di.correction, choices=("none", "kim", "fit"))
+    irf = IrfSettings(None if corr == "none" else corr, i.get("t_max", float, di.t_max, positive=True),
+                      i.get("dt", float, di.dt, positive=True),
+                      i.get("memory", str, di.memory, choices=("convolution", "state_space")),
+                      i.get("added_mass_inf", str, di.added_mass_inf, choices=("ogilvie", "direct")))
     i.done()
 
     tanks = []
@@ -326,12 +332,13 @@ def load_case(path):
         spec = TankSpec(t.get("name", str), t.get("length", float, positive=True),
                         t.get("breadth", float, positive=True), t.get("height", float, positive=True),
                         tuple(t.get("x_range", list, length=2)), t.get("bottom_above_keel", float, nonneg=True),
-                        t.get("liquid_density", float, 1000.0, positive=True), t.get("y_centre", float, 0.0))
+                        t.get("liquid_density", float, _default(TankSpec, "liquid_density"), positive=True),
+                        t.get("y_centre", float, _default(TankSpec, "y_centre")))
         t.done()
         if abs((spec.x_range[1] - spec.x_range[0]) - spec.length) > 1e-6 * spec.length:
             raise CaseError(f"{path}: [{t.where}] x_range {spec.x_range} does not span the length {spec.length} m")
         tanks.append(spec)
-    tm = root.table("tank_model", None)
+    tm, dt_ = root.table("tank_model", None), TankModelSettings()
     log_dec = tm.get("log_decrement", float, None, nonneg=True)
     zeta = tm.get_named(("tank_damping_ratio", "damping_ratio"), float, None, nonneg=True)
     if log_dec is not None and zeta is not None:
@@ -340,24 +347,27 @@ def load_case(path):
         from vof2d.linear import damping_ratio
 
         zeta = float(damping_ratio(log_dec))
-    zeta = 0.05 if zeta is None else zeta
+    zeta = dt_.damping_ratio if zeta is None else zeta
     if zeta >= 1:
         raise CaseError(f"{path}: [tank_model] tank_damping_ratio {zeta} must be < 1 (a fraction of critical)")
-    cells = tm.get("vof_cells", list, [48, 34], length=2, positive=True)
-    tank_model = TankModelSettings(tm.get("model", str, "linear", choices=("none", "rigid", "linear", "vof")),
-                                   zeta, tm.get("modes", int, 10, positive=True), tuple(int(c) for c in cells))
+    cells = tm.get("vof_cells", list, list(dt_.vof_cells), length=2, positive=True)
+    tank_model = TankModelSettings(tm.get("model", str, dt_.model, choices=TANK_MODELS),
+                                   zeta, tm.get("modes", int, dt_.modes, positive=True), tuple(int(c) for c in cells))
     tm.done()
-    d = root.table("damping", None)
-    damping = Damping(d.get_named(("roll_damping_ratio", "roll_ratio"), float, 0.10, nonneg=True), d.get("roll_linear", float, 0.0, nonneg=True),
-                      d.get("roll_quadratic", float, 0.0, nonneg=True))
+    d, dd = root.table("damping", None), Damping()
+    damping = Damping(d.get_named(("roll_damping_ratio", "roll_ratio"), float, dd.roll_ratio, nonneg=True),
+                      d.get("roll_linear", float, dd.roll_linear, nonneg=True),
+                      d.get("roll_quadratic", float, dd.roll_quadratic, nonneg=True))
     d.done()
     if damping.roll_ratio >= 1:
         raise CaseError(f"{path}: [damping] roll_damping_ratio {damping.roll_ratio} must be < 1 (a fraction of critical)")
-    sm = root.table("simulation", None)
-    sim = Simulation(sm.get("steps_per_period", int, 60, positive=True), sm.get("max_dt", float, 0.1, positive=True),
-                     sm.get("ramp_periods", float, 3.0, nonneg=True), sm.get("fit_periods", int, 5, positive=True),
-                     sm.get("max_duration", float, 1500.0, positive=True),
-                     sm.get("wave_amplitude", float, 1.0, positive=True),
+    sm, ds = root.table("simulation", None), Simulation()
+    sim = Simulation(sm.get("steps_per_period", int, ds.steps_per_period, positive=True),
+                     sm.get("max_dt", float, ds.max_dt, positive=True),
+                     sm.get("ramp_periods", float, ds.ramp_periods, nonneg=True),
+                     sm.get("fit_periods", int, ds.fit_periods, positive=True),
+                     sm.get("max_duration", float, ds.max_duration, positive=True),
+                     sm.get("wave_amplitude", float, ds.wave_amplitude, positive=True),
                      sm.get("memory", str, irf.memory, choices=("convolution", "state_space")))
     sm.done()
     if sim.steps_per_period < 10:

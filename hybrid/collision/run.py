@@ -14,13 +14,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import RK45
 
+from ..case import TANK_MODELS as MODELS
 from ..simulate import coupling_step
 from .case import CollisionCase, CollisionTest, ShipModel
 from .contact import FoamContact
 from .ships import ShipBody, cross, rotation
 from .sloshing import graham_rodriguez
 
-TANK_MODELS = ("linear", "vof", "rigid")
+TANK_MODELS = tuple(m for m in MODELS if m != "none")     # a collision's tanks always hold their water
 
 
 def minorsky_ratio(striking: ShipModel, struck: ShipModel):

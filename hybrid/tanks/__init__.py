@@ -26,9 +26,8 @@ from typing import Protocol
 
 import numpy as np
 
+from ..case import TANK_MODELS as MODELS
 from ..case import TankSpec
-
-MODELS = ("none", "rigid", "linear", "vof")
 
 
 @dataclass(frozen=True)
