@@ -43,7 +43,7 @@ def main():
           f"{duration:.0f} s simulated; VOF {args.cells[0]} x {args.cells[1]} cells per tank section")
     print(f"{'model':8s} {'dt (s)':>7s} {'steps':>6s} {'wall (s)':>9s} {'s/sim-s':>8s} {'roll (deg/m)':>13s} {'tank share':>10s}")
     for model in ("none", "linear", "vof"):
-        setup = Setup.build(case, fill=args.fill, model=model, damping_ratio=args.tank_damping,
+        setup = Setup.build(case, fill=args.fill, model=model, tank_damping_ratio=args.tank_damping,
                             vof_cells=tuple(args.cells))
         dt = setup.time_step(w)
         wave = RegularWave(args.amplitude, w, 90.0, 3 * 2 * math.pi / w).bind(setup.ship.database)

@@ -115,7 +115,7 @@ def td_fd_section(case):
     fine = np.linspace(0.3, 1.2, 181)
     out = ["| configuration | sway | heave | roll |", "|---|---:|---:|---:|"]
     for model, fill in (("none", 0.18), ("linear", 0.18), ("linear", 0.37), ("linear", 0.56)):
-        st = Setup.build(case, fill, model, gamma=0.10)
+        st = Setup.build(case, fill, model, roll_damping_ratio=0.10)
         fd = frequency_domain(st, W)
         td = np.array([run_regular(st, w).rao for w in W])
         err = [np.abs(td[:, i] - fd[:, i]).max() / np.abs(fd[:, i]).max() for i in (1, 2, 3)]
@@ -146,7 +146,7 @@ def amplitude_section(case, jobs, cells=(24, 17)):
     fine = np.linspace(0.35, 0.7, 141)
     fig, ax = plt.subplots(figsize=(6.4, 3.8))
     for label, model, z in (("FD linear, zeta 0.05", "linear", None), ("FD linear, zeta 0", "linear", 0.0)):
-        st = Setup.build(case, 0.18, model, damping_ratio=z)
+        st = Setup.build(case, 0.18, model, tank_damping_ratio=z)
         ax.plot(fine, np.degrees(np.abs(frequency_domain(st, fine)[:, 3])), label=label)
     lines = ["| wave amplitude | " + " | ".join(f"{w:.2f}" for w in ws) + " |", "|---|" + "---:|" * len(ws)]
     for a in amps:

@@ -37,10 +37,10 @@ def build_parser():
         q.add_argument("--tank", choices=TANK_MODELS, help="tank model (default: the case's)")
         q.add_argument("--heading", type=float, default=90.0, help="deg, direction waves travel to: 90 beam, 180 head")
         q.add_argument("--amplitude", type=float, help="wave amplitude, m (default: the case's)")
-        q.add_argument("--roll-damping-ratio", "--gamma", dest="gamma", type=float,
+        q.add_argument("--roll-damping-ratio", "--gamma", dest="roll_damping_ratio", type=float,
                        help="roll damping ratio, a fraction of critical (default: the case's)")
         if damping:
-            q.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping", type=float,
+            q.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping_ratio", type=float,
                            help="damping ratio of the linear sloshing modes, a fraction of critical")
         q.add_argument("--out", help="output path")
         q.add_argument("--quiet", action="store_true")

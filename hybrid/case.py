@@ -161,14 +161,14 @@ class TankSpec:
 @dataclass(frozen=True)
 class TankModelSettings:
     model: str = "linear"              # none | rigid | linear | vof
-    damping_ratio: float = 0.05        # of every linear sloshing mode (or from a log decrement)
+    tank_damping_ratio: float = 0.05   # of every linear sloshing mode (or from a log decrement)
     modes: int = 10                    # odd modes per tank plane
     vof_cells: tuple = (48, 34)        # VOF grid across the breadth x up the height
 
 
 @dataclass(frozen=True)
 class Damping:
-    roll_ratio: float = 0.10           # gamma, fraction of critical (seed 002 eq. 15)
+    roll_damping_ratio: float = 0.10   # gamma, fraction of critical (seed 002 eq. 15)
     roll_linear: float = 0.0           # N m s, added to it
     roll_quadratic: float = 0.0        # N m s^2
 
@@ -347,7 +347,7 @@ def load_case(path):
         from vof2d.linear import damping_ratio
 
         zeta = float(damping_ratio(log_dec))
-    zeta = dt_.damping_ratio if zeta is None else zeta
+    zeta = dt_.tank_damping_ratio if zeta is None else zeta
     if zeta >= 1:
         raise CaseError(f"{path}: [tank_model] tank_damping_ratio {zeta} must be < 1 (a fraction of critical)")
     cells = tm.get("vof_cells", list, list(dt_.vof_cells), length=2, positive=True)
@@ -355,12 +355,12 @@ def load_case(path):
                                    zeta, tm.get("modes", int, dt_.modes, positive=True), tuple(int(c) for c in cells))
     tm.done()
     d, dd = root.table("damping", None), Damping()
-    damping = Damping(d.get_named(("roll_damping_ratio", "roll_ratio"), float, dd.roll_ratio, nonneg=True),
+    damping = Damping(d.get_named(("roll_damping_ratio", "roll_ratio"), float, dd.roll_damping_ratio, nonneg=True),
                       d.get("roll_linear", float, dd.roll_linear, nonneg=True),
                       d.get("roll_quadratic", float, dd.roll_quadratic, nonneg=True))
     d.done()
-    if damping.roll_ratio >= 1:
-        raise CaseError(f"{path}: [damping] roll_damping_ratio {damping.roll_ratio} must be < 1 (a fraction of critical)")
+    if damping.roll_damping_ratio >= 1:
+        raise CaseError(f"{path}: [damping] roll_damping_ratio {damping.roll_damping_ratio} must be < 1 (a fraction of critical)")
     sm, ds = root.table("simulation", None), Simulation()
     sim = Simulation(sm.get("steps_per_period", int, ds.steps_per_period, positive=True),
                      sm.get("max_dt", float, ds.max_dt, positive=True),

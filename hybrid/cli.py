@@ -87,8 +87,8 @@ def _setup(args, case):
     from .setup import Setup
 
     try:
-        return Setup.build(case, args.fill, args.tank, damping_ratio=getattr(args, "tank_damping", None),
-                           gamma=getattr(args, "gamma", None))
+        return Setup.build(case, args.fill, args.tank, tank_damping_ratio=getattr(args, "tank_damping_ratio", None),
+                           roll_damping_ratio=getattr(args, "roll_damping_ratio", None))
     except ValueError as e:
         raise CaseError(str(e)) from None
 
@@ -135,7 +135,7 @@ def cmd_rao(args):
     try:
         omegas, rao, coherence, unsettled = rao_curve(
             setup, args.domain, _omega_grid(args.omega), out, heading_deg=args.heading, amplitude=args.amplitude,
-            tank_damping_ratio=args.tank_damping, roll_damping_ratio=args.gamma, start=args.start, jobs=args.jobs,
+            tank_damping_ratio=args.tank_damping_ratio, roll_damping_ratio=args.roll_damping_ratio, start=args.start, jobs=args.jobs,
             scheduler=args.scheduler, progress=not args.quiet, hs=args.hs, periods=args.periods)
     except ValueError as e:
         raise CaseError(str(e)) from None

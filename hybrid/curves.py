@@ -29,8 +29,8 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, t
         dw = float(omegas[1] - omegas[0])
         spec = MultisineSpec.on_grid(dw, float(omegas[0]), float(omegas[-1]), setup.ship.database.omega,
                                      hs=hs or 4.0, periods=periods, model=setup.model, fill=setup.fill,
-                                     heading_deg=heading_deg, damping_ratio=tank_damping_ratio,
-                                     gamma=roll_damping_ratio)
+                                     heading_deg=heading_deg, tank_damping_ratio=tank_damping_ratio,
+                                     roll_damping_ratio=roll_damping_ratio)
         if progress:
             print(f"multisine: {spec.harmonics().size} harmonics {dw:.4g} rad/s apart (period {spec.period:.1f} s), "
                   f"Hs {spec.hs:g} m, {spec.duration:.0f} s simulated")

@@ -21,13 +21,13 @@ from .waves import RegularWave
 START_DAMPING_RATIO = 0.0     # of the linear modes a VOF run starts on: the full-scale sections hardly damp
 
 
-def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, damping_ratio=START_DAMPING_RATIO):
+def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, tank_damping_ratio=START_DAMPING_RATIO):
     """Put a run on the frequency-domain periodic solution at t = 0: the ship's complex motion X
     (linear tanks: the run's own; VOF sections: linear tanks of the given modal damping ratio),
     each tank started on its linear response to X, and the linear tanks' loads at t = -dt and 0
     for the first step's prediction. Returns (X, loads0)."""
     if setup.model == "vof":
-        lin = build_tanks(setup.case, setup.fill, "linear", damping_ratio=damping_ratio)
+        lin = build_tanks(setup.case, setup.fill, "linear", tank_damping_ratio=tank_damping_ratio)
         for tk in tanks:
             tk.linear_damping_ratio = damping_ratio
     else:
@@ -90,7 +90,7 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
                          cost)
 
 
-def run_irregular(setup: Setup, *, hs, tp=10.0, gamma=3.3, heading_deg=90.0, duration=3600.0, seed=1,
+def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_deg=90.0, duration=3600.0, seed=1,
                   segment=None, path=None, progress=None, plane="transverse", dt=None, components=1000,
                   spectrum="jonswap", band=None, period=None):
     """One long irregular-sea run and its cross-spectral RAO (the first 10 % of the record, and at
@@ -99,12 +99,12 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, gamma=3.3, heading_deg=90.0, dur
     from .waves import IrregularWave
 
     dt = dt or setup.case.simulation.max_dt
-    wave = IrregularWave(hs, tp, gamma, heading_deg, seed=seed, components=components, ramp_time=50.0,
+    wave = IrregularWave(hs, tp, peak_enhancement, heading_deg, seed=seed, components=components, ramp_time=50.0,
                          spectrum=spectrum, band=band, period=period).bind(setup.ship.database)
     tanks = setup.tanks(plane)
     names = [f"{tk.name}_{k}" for tk in tanks for k in tk.probes()]
     rec = RunRecorder(path, [tk.name for tk in tanks], names,
-                      {"hs_m": hs, "tp_s": tp, "gamma": gamma, "heading_deg": heading_deg, "seed": seed, "dt_s": dt,
+                      {"hs_m": hs, "tp_s": tp, "peak_enhancement": peak_enhancement, "heading_deg": heading_deg, "seed": seed, "dt_s": dt,
                        "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill})
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
     h = run.run(duration, progress)

@@ -21,12 +21,13 @@ class Setup:
     ship: Ship
     fill: float | None
     model: str
-    damping_ratio: float | None = None
+    tank_damping_ratio: float | None = None
     vof_cells: tuple | None = None
     vof_max_substep: float | None = None     # s, of the VOF sections (None: CFL and body force alone)
 
     @classmethod
-    def build(cls, case: Case, fill=None, model=None, *, damping_ratio=None, gamma=None, vof_cells=None,
+    def build(cls, case: Case, fill=None, model=None, *, tank_damping_ratio=None, roll_damping_ratio=None,
+              vof_cells=None,
               vof_max_substep=None, db=None):
         from .bem import bem_database
 
@@ -45,13 +46,14 @@ class Setup:
         rad = build_radiation_model(db, correction=case.irf.correction, t_max=case.irf.t_max, dt=case.irf.dt,
                                     fit_state=False, compare=False, added_mass_inf=case.irf.added_mass_inf)
         d = case.damping
-        ship = Ship.from_database(db, rad, roll_damping_ratio=d.roll_ratio if gamma is None else gamma,
+        ship = Ship.from_database(db, rad, roll_damping_ratio=d.roll_damping_ratio if roll_damping_ratio is None
+                                  else roll_damping_ratio,
                                   roll_linear_damping=d.roll_linear, roll_quadratic_damping=d.roll_quadratic)
         ship = ship_for_model(ship, case, fill, model)
-        return cls(case, ship, fill, model, damping_ratio, vof_cells, vof_max_substep)
+        return cls(case, ship, fill, model, tank_damping_ratio, vof_cells, vof_max_substep)
 
     def tanks(self, plane="transverse"):
-        return build_tanks(self.case, self.fill, self.model, damping_ratio=self.damping_ratio, cells=self.vof_cells,
+        return build_tanks(self.case, self.fill, self.model, tank_damping_ratio=self.tank_damping_ratio, cells=self.vof_cells,
                            plane=plane, max_substep=self.vof_max_substep)
 
     def time_step(self, omega):

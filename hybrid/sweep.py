@@ -32,10 +32,10 @@ def _key_parts(spec, after_heading=()):
         parts.append(f"fill{100 * spec.fill:.0f}")
     parts.append(f"h{spec.heading_deg:.0f}")
     parts += after_heading
-    if spec.damping_ratio is not None:
-        parts.append(f"z{spec.damping_ratio:g}")
-    if spec.gamma is not None:
-        parts.append(f"g{spec.gamma:g}")
+    if spec.tank_damping_ratio is not None:
+        parts.append(f"z{spec.tank_damping_ratio:g}")
+    if spec.roll_damping_ratio is not None:
+        parts.append(f"g{spec.roll_damping_ratio:g}")
     if spec.vof_cells is not None:
         parts.append(f"c{spec.vof_cells[0]}x{spec.vof_cells[1]}")
     if spec.vof_max_substep is not None:
@@ -50,8 +50,8 @@ class RunSpec:
     fill: float | None = None
     heading_deg: float = 90.0
     amplitude: float | None = None   # m (None: the case's)
-    damping_ratio: float | None = None
-    gamma: float | None = None
+    tank_damping_ratio: float | None = None
+    roll_damping_ratio: float | None = None
     vof_cells: tuple | None = None
     max_duration: float | None = None   # s (None: the case's)
     start: str = "rest"              # or "periodic": on the frequency-domain solution (runs.run_regular)
@@ -68,7 +68,7 @@ class RunSpec:
         return "_".join(parts)
 
     def setup_key(self):
-        return (self.model, self.fill, self.damping_ratio, self.gamma, self.vof_cells,
+        return (self.model, self.fill, self.tank_damping_ratio, self.roll_damping_ratio, self.vof_cells,
                 self.vof_max_substep)
 
 
@@ -86,8 +86,8 @@ class MultisineSpec:
     fill: float | None = None
     heading_deg: float = 90.0
     seed: int = 1
-    damping_ratio: float | None = None
-    gamma: float | None = None
+    tank_damping_ratio: float | None = None
+    roll_damping_ratio: float | None = None
     vof_cells: tuple | None = None
     vof_max_substep: float | None = None
 
@@ -139,7 +139,8 @@ def run_one(case_path, spec: RunSpec, run_dir, prov=None):
     ck = (prov.case, prov.database) + spec.setup_key()      # an edited case builds a new Setup
     if ck not in _setups:
         _setups[ck] = Setup.build(load_case(case_path), fill=spec.fill, model=spec.model,
-                                  damping_ratio=spec.damping_ratio, gamma=spec.gamma, vof_cells=spec.vof_cells,
+                                  tank_damping_ratio=spec.tank_damping_ratio,
+                                  roll_damping_ratio=spec.roll_damping_ratio, vof_cells=spec.vof_cells,
                                   vof_max_substep=spec.vof_max_substep)
     setup, path, plane = _setups[ck], run_dir / f"{stem}.h5", plane_for_heading(spec.heading_deg)
     if isinstance(spec, MultisineSpec):

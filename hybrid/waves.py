@@ -52,7 +52,7 @@ def harmonics(period, band):
     return dw * np.arange(math.ceil(band[0] / dw), math.floor(band[1] / dw) + 1)
 
 
-def jonswap(omega, hs, tp, gamma=3.3):
+def jonswap(omega, hs, tp, peak_enhancement=3.3):
     """JONSWAP spectral density S(w) (m^2 s/rad) for significant height hs (m) and peak period tp (s),
     normalised so that 4 sqrt(m0) = hs over the whole frequency axis."""
     w = np.asarray(omega, float)
@@ -60,10 +60,10 @@ def jonswap(omega, hs, tp, gamma=3.3):
     sigma = np.where(w <= wp, 0.07, 0.09)
     with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         pm = np.where(w > 0, w**-5.0 * np.exp(-1.25 * (wp / np.maximum(w, 1e-12)) ** 4), 0.0)
-        peak = gamma ** np.exp(-((w - wp) ** 2) / (2.0 * sigma**2 * wp**2))
+        peak = peak_enhancement ** np.exp(-((w - wp) ** 2) / (2.0 * sigma**2 * wp**2))
     s = pm * peak
     wf = np.linspace(0.05 * wp, 20 * wp, 40001)        # normalisation on a fine grid
-    sf = wf**-5.0 * np.exp(-1.25 * (wp / wf) ** 4) * gamma ** np.exp(
+    sf = wf**-5.0 * np.exp(-1.25 * (wp / wf) ** 4) * peak_enhancement ** np.exp(
         -((wf - wp) ** 2) / (2.0 * np.where(wf <= wp, 0.07, 0.09) ** 2 * wp**2))
     m0 = np.trapezoid(sf, wf)
     return s * (hs**2 / 16.0) / m0
@@ -74,11 +74,11 @@ class IrregularWave:
     """Long-crested sea by superposition of n components with random phases (seeded, so a run is
     reproducible), frequencies spread inside the database range (or `band`) with a random offset
     within each bin so the record does not repeat within 2 pi / (bin width) seconds.
-    spectrum "jonswap" (hs, tp, gamma) or "white": a flat spectrum over `band` (rad/s) with
+    spectrum "jonswap" (hs, tp, peak_enhancement: the peak factor gamma) or "white": a flat spectrum over `band` (rad/s) with
     significant height hs, for a one-run RAO that is equally well determined at every frequency."""
     hs: float
     tp: float
-    gamma: float
+    peak_enhancement: float
     heading_deg: float
     seed: int = 1
     components: int = 200
@@ -106,7 +106,7 @@ class IrregularWave:
         if self.spectrum == "white":
             s = np.full(n, self.hs**2 / 16.0 / (hi - lo))
         elif self.spectrum == "jonswap":
-            s = jonswap(self.omegas, self.hs, self.tp, self.gamma)
+            s = jonswap(self.omegas, self.hs, self.tp, self.peak_enhancement)
         else:
             raise ValueError(f"spectrum must be 'jonswap' or 'white', got {self.spectrum!r}")
         self.amplitudes = np.sqrt(2.0 * s * dw)

@@ -142,4 +142,5 @@ def test_the_project_names_of_flags_and_their_older_names_are_one_option():
     new = p.parse_args(["rao", "c.toml", "--fill-fraction", "0.37", "--roll-damping-ratio", "0.2",
                         "--tank-damping-ratio", "0.03"])
     old = p.parse_args(["rao", "c.toml", "--fill", "0.37", "--gamma", "0.2", "--tank-damping", "0.03"])
-    assert (new.fill, new.gamma, new.tank_damping) == (old.fill, old.gamma, old.tank_damping) == (0.37, 0.2, 0.03)
+    assert ((new.fill, new.roll_damping_ratio, new.tank_damping_ratio)
+            == (old.fill, old.roll_damping_ratio, old.tank_damping_ratio) == (0.37, 0.2, 0.03))

@@ -36,7 +36,7 @@ def assert_close_to_peak(td, fd, tol, label):
 def test_no_tanks_time_domain_equals_frequency_domain(coarse_fpso):
     """Kernel, integrator and Fourier analysis together: complex RAOs within 1 % of the peak."""
     case, db = coarse_fpso
-    setup = Setup.build(case, model="none", fill=0.18, gamma=0.10, db=db)
+    setup = Setup.build(case, model="none", fill=0.18, roll_damping_ratio=0.10, db=db)
     fd = frequency_domain(setup, OMEGAS)
     td = td_raos(setup, OMEGAS)
     assert_close_to_peak(td, fd, 0.01, "no tanks")
@@ -46,12 +46,12 @@ def test_no_tanks_time_domain_equals_frequency_domain(coarse_fpso):
 def test_linear_tanks_time_domain_equals_frequency_domain(coarse_fpso, fill):
     """The staggered coupling loop with the modal tanks against the 6x6 tank matrices: 2 % of the peak."""
     case, db = coarse_fpso
-    setup = Setup.build(case, fill=fill, model="linear", gamma=0.10, db=db)
+    setup = Setup.build(case, fill=fill, model="linear", roll_damping_ratio=0.10, db=db)
     fd = frequency_domain(setup, OMEGAS)
     td = td_raos(setup, OMEGAS)
     assert_close_to_peak(td, fd, 0.02, f"linear tanks at {fill}")
     # and the tanks do something: the roll RAO differs from the frozen liquid's by more than the tolerance
-    frozen = frequency_domain(Setup.build(case, fill=fill, model="rigid", gamma=0.10, db=db), OMEGAS)
+    frozen = frequency_domain(Setup.build(case, fill=fill, model="rigid", roll_damping_ratio=0.10, db=db), OMEGAS)
     assert np.abs(fd[:, 3] - frozen[:, 3]).max() > 0.2 * np.abs(frozen[:, 3]).max()
 
 
@@ -80,8 +80,8 @@ def test_rigid_liquid_equals_liquid_counted_as_cargo(coarse_fpso):
     tanks: RAOs within 0.1 %. The 'none' ship really differs (roll GM and inertia)."""
     case, db = coarse_fpso
     fill = 0.37
-    rigid = Setup.build(case, fill=fill, model="rigid", gamma=0.10, db=db)
-    none = Setup.build(case, fill=fill, model="none", gamma=0.10, db=db)
+    rigid = Setup.build(case, fill=fill, model="rigid", roll_damping_ratio=0.10, db=db)
+    none = Setup.build(case, fill=fill, model="none", roll_damping_ratio=0.10, db=db)
     s = none.ship
     M, C = s.mass_matrix.copy(), s.stiffness.copy()
     for spec in case.tanks:
@@ -112,7 +112,7 @@ def test_roll_free_decay_period_and_energy(coarse_fpso):
     """2 deg initial heel, no tanks, radiation damping only: the period is the frequency domain's
     natural period within 1 % and the mechanical energy never exceeds its initial value."""
     case, db = coarse_fpso
-    setup = Setup.build(case, model="none", fill=0.18, gamma=0.0, db=db)
+    setup = Setup.build(case, model="none", fill=0.18, roll_damping_ratio=0.0, db=db)
     ship = setup.ship
     w = np.linspace(0.35, 0.7, 3501)
     # the undamped natural frequency: where the sway-roll impedance without damping is singular
@@ -152,7 +152,7 @@ def test_vof_tanks_stable_and_close_to_linear_at_small_amplitude(coarse_fpso, fi
     for w in (0.4, 0.9):
         result = {}
         for model in ("linear", "vof"):
-            setup = Setup.build(case, fill=fill, model=model, gamma=0.10, damping_ratio=0.0, db=db, vof_cells=(48, 34))
+            setup = Setup.build(case, fill=fill, model=model, roll_damping_ratio=0.10, tank_damping_ratio=0.0, db=db, vof_cells=(48, 34))
             T = 2 * np.pi / w
             wave = RegularWave(amp, w, 90.0, 3 * T).bind(db)
             run = CoupledRun(setup.ship, setup.tanks(), wave, setup.time_step(w))
@@ -200,7 +200,7 @@ def test_one_irregular_run_gives_the_rao_of_the_regular_sweep(coarse_fpso):
     from hybrid.runs import run_irregular
 
     case, db = coarse_fpso
-    setup = Setup.build(case, fill=0.37, model="linear", gamma=0.10, db=db)
+    setup = Setup.build(case, fill=0.37, model="linear", roll_damping_ratio=0.10, db=db)
     r = run_irregular(setup, hs=2.0, spectrum="white", band=(0.2, 1.2), duration=300.0 + 4 * 409.6, seed=4,
                       period=409.6)
     sel = (r.omega > 0.3) & (r.omega < 1.2)
@@ -226,7 +226,7 @@ def test_a_run_started_on_the_frequency_domain_solution_is_periodic_at_once(coar
     from hybrid.rao import harmonic_fit
 
     case, db = coarse_fpso
-    setup = Setup.build(case, fill=0.18, model="linear", gamma=0.10, db=db)
+    setup = Setup.build(case, fill=0.18, model="linear", roll_damping_ratio=0.10, db=db)
     peak = np.abs(frequency_domain(setup, np.linspace(0.3, 0.8, 51))[:, 3]).max()
     for w in (0.4, 0.57):
         T = 2 * np.pi / w

@@ -152,7 +152,7 @@ class RigidTank(TankBase):
         pass
 
 
-def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None, plane="transverse",
+def build_tanks(case, fill, model, *, tank_damping_ratio=None, modes=None, cells=None, plane="transverse",
                 max_substep=None):
     """The tank models of the case at one filling (one per [[tanks]] entry). plane: the VOF
     section's, transverse for beam seas, longitudinal for head seas; max_substep (s): the VOF
@@ -167,7 +167,7 @@ def build_tanks(case, fill, model, *, damping_ratio=None, modes=None, cells=None
     geoms = [TankGeometry(spec, fill, case.hull.draught, tuple(case.reference_point)) for spec in case.tanks]
     if model == "rigid":
         return [RigidTank(gm) for gm in geoms]
-    zeta = opts.damping_ratio if damping_ratio is None else damping_ratio
+    zeta = opts.tank_damping_ratio if tank_damping_ratio is None else tank_damping_ratio
     if model == "linear":
         return [LinearTank(gm, g=case.g, modes=modes or opts.modes, damping_ratio=zeta) for gm in geoms]
     from .vof import VofTank
