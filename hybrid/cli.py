@@ -27,7 +27,6 @@ def cmd_bem(args):
 
 def cmd_irf(args):
     from .bem import bem_database
-    from .plots import plot_radiation
     from .radiation import build_radiation_model, save_radiation_model, summary_lines
 
     case = load_case(args.case)
@@ -39,9 +38,8 @@ def cmd_irf(args):
     for line in summary_lines(db, model):
         print(line)
     out = _out_dir(case, args.out)
-    h5 = save_radiation_model(out / "irf.h5", db, model)
-    png = plot_radiation(out / "irf.png", db, model)
-    print(png)
+    h5 = save_radiation_model(out / "irf.h5", db, model, figure=True)
+    print(h5.with_suffix(".png"))
     print(h5)
 
 
@@ -94,7 +92,6 @@ def _setup(args, case):
 
 
 def cmd_run(args):
-    from .plots import plot_run
     from .runs import run_regular
     from .setup import plane_for_heading
 
@@ -119,7 +116,7 @@ def cmd_run(args):
     bar.close()
     print("\n".join(res.summary_lines()))
     if args.plot:
-        print(plot_run(out.with_suffix(".png"), res.history, f"{case.name}, omega {args.omega:g} rad/s"))
+        print(res.plot(out.with_suffix(".png"), f"{case.name}, omega {args.omega:g} rad/s"))
     print(out)
     return 0
 

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from pathlib import Path
+
 import h5py
 import numpy as np
 
@@ -127,7 +129,13 @@ def summary_lines(db: HydroDatabase, model: RadiationModel):
     return lines
 
 
-def save_radiation_model(path, db: HydroDatabase, model: RadiationModel):
+def save_radiation_model(path, db: HydroDatabase, model: RadiationModel, figure=False):
+    """The radiation model as HDF5 at path (and, with figure, its diagnostics as the PNG beside it)."""
+    path = Path(path)
+    if figure:
+        from .plots import plot_radiation
+
+        plot_radiation(path.with_suffix(".png"), db, model)
     with h5py.File(path, "w") as h:
         h.attrs["format"] = "shipslosh-irf"
         h.attrs["format_version"] = 1

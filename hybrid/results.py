@@ -43,6 +43,12 @@ class RegularResult:
                    f"{self.duration:.0f} s simulated in {self.wall_time:.1f} s")
         return out
 
+    def plot(self, png, title):
+        """The run's time histories (motions, wave, tank loads and probes) as a PNG; its path."""
+        from .plots import plot_run
+
+        return plot_run(png, self.history, title)
+
     @classmethod
     def from_json(cls, d):
         cost = {k: d[k] for k in d if k.startswith(("time_", "cpu_time", "vof_substeps"))}

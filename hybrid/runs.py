@@ -29,7 +29,7 @@ def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, tank_
     if setup.model == "vof":
         lin = build_tanks(setup.case, setup.fill, "linear", tank_damping_ratio=tank_damping_ratio)
         for tk in tanks:
-            tk.linear_damping_ratio = damping_ratio
+            tk.linear_damping_ratio = tank_damping_ratio
     else:
         lin = tanks if setup.model == "linear" else []
     x = amplitude * frequency.response(setup.ship, [omega], heading_deg, lin)[0]
