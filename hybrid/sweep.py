@@ -25,6 +25,7 @@ import numpy as np
 from .provenance import for_run, recompute_line, stale_reason
 from .results import rao_of
 
+
 def _key_parts(spec, after_heading=()):
     """What a run's file name says of its ship and tanks (the same words for every kind of run)."""
     parts = [spec.model]
