@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..case import CaseError, read_toml
+from ..case import CaseError, _default, read_toml
 
 
 @dataclass(frozen=True)
@@ -142,6 +142,9 @@ class CollisionCase:
     sloshing: Sloshing
     simulation: Simulation
     tests: tuple
+    # m: the tanks' bottoms above the striking ship's base line (not in seed 000's text; it only
+    # sets the heave and pitch lever arms of the VOF sections, the surge load does not depend on it)
+    tank_bottom_above_base: float = 0.01
 
     def test(self, name):
         for t in self.tests:
@@ -210,6 +213,7 @@ def load_collision_case(path) -> CollisionCase:
     tank_length = tk.get("length", float, ..., positive=True)
     tank_height = tk.get("height", float, ..., positive=True)
     tank_x = tuple(tk.get("x_centres", list, ..., length=2))
+    tank_bottom = tk.get("bottom_above_base", float, _default(CollisionCase, "tank_bottom_above_base"), nonneg=True)
     tk.done()
 
     bl = root.table("bulb")
@@ -252,4 +256,4 @@ def load_collision_case(path) -> CollisionCase:
         raise CaseError(f"{path}: [[tests]]: none given")
     root.done()
     return CollisionCase(name, path, rho, g, struck, loadings, tank_length, tank_height, tank_x, bulb,
-                         sloshing, sim, tuple(tests))
+                         sloshing, sim, tuple(tests), tank_bottom)

@@ -244,16 +244,11 @@ def vof_tanks(case, test, system):
     out = []
     for tk in case.tanks_for(test):
         spec = TankSpec(tk.name, tk.length, tk.breadth, tk.height,
-                        (tk.x_centre - 0.5 * tk.length, tk.x_centre + 0.5 * tk.length), TANK_BOTTOM_ABOVE_BASE,
+                        (tk.x_centre - 0.5 * tk.length, tk.x_centre + 0.5 * tk.length), case.tank_bottom_above_base,
                         tk.density)
         geom = TankGeometry(spec, tk.depth / tk.height, sa.draught, ref)
         out.append(VofTank(geom, g=case.g, cells=case.sloshing.vof_cells, plane="longitudinal"))
     return out
-
-
-# m: the tanks' bottoms above the striking ship's base line (not in seed 000's text; it only
-# sets the heave and pitch lever arms of the VOF sections, the surge load does not depend on it)
-TANK_BOTTOM_ABOVE_BASE = 0.01
 
 
 def _run_with_vof(case, test, system, y0, duration, settings, progress):
