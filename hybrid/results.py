@@ -1,5 +1,6 @@
 """Run records: what a finished run gives (its RAO, whether it settled, what it cost) as a typed
-record with one JSON form (to_json / from_json), and the one CSV writer of RAO tables.
+record with its JSON form (to_json; rao_of reads the RAO back from it), and the one CSV writer
+of RAO tables.
 """
 from __future__ import annotations
 
@@ -49,12 +50,6 @@ class RegularResult:
 
         return plot_run(png, self.history, title)
 
-    @classmethod
-    def from_json(cls, d):
-        cost = {k: d[k] for k in d if k.startswith(("time_", "cpu_time", "vof_substeps"))}
-        return cls(d["omega_rad_s"], d["amplitude_m"], d["heading_deg"], rao_of(d), bool(d["settled"]),
-                   d["window_change"], d["duration_s"], d["wall_time_s"], None, cost or None)
-
 
 @dataclass
 class IrregularResult:
@@ -72,12 +67,6 @@ class IrregularResult:
                 "rao_imag": self.rao.imag.tolist(), "coherence": self.coherence.tolist(),
                 "spectrum_m2s": self.spectrum.tolist(), "duration_s": self.duration, **(self.cost or {}),
                 "wall_time_s": self.wall_time}
-
-    @classmethod
-    def from_json(cls, d):
-        cost = {k: d[k] for k in d if k.startswith(("time_", "cpu_time", "vof_substeps"))}
-        return cls(np.asarray(d["omega_rad_s"]), rao_of(d), np.asarray(d["coherence"]), np.asarray(d["spectrum_m2s"]),
-                   d["duration_s"], d["wall_time_s"], None, cost or None)
 
 
 def rao_of(d):
