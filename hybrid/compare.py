@@ -21,7 +21,7 @@ import numpy as np
 
 from .plots import plot_raos
 from .rao import peaks_and_troughs
-from .results import rao_of
+from .results import rao_of, write_csv
 from .setup import Setup, frequency_domain, plane_for_heading
 from .sweep import MultisineSpec, RunSpec, run_sweep
 from .tanks import build_tanks
@@ -137,14 +137,10 @@ def write_outputs(case, curves, fills, out, headings):
     # settled: the run's Fourier windows agreed within 1 % before its max_duration; where they did
     # not (a beating run) the amplitude is that of its last window, one value within the range
     # the last windows span
-    with open(out / "curves.csv", "w") as f:
-        f.write("seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg,settled\n")
-        for row in all_rows:
-            f.write(f"{row[0]},{row[1]:g},{row[2]},{row[3]:.5g},{row[4]:.6g},{row[5]:.4g},{int(row[6])}\n")
-    with open(out / "peaks.csv", "w") as f:
-        f.write("seas,dof,fill,way,kind,omega_rad_s,amplitude_deg_per_m,settled\n")
-        for row in table:
-            f.write(f"{row[0]},{row[1]},{row[2]:g},{row[3]},{row[4]},{row[5]:.4f},{row[6]:.4f},{int(row[7])}\n")
+    write_csv(out / "curves.csv", ["seas", "fill", "way", "omega_rad_s", "amplitude_deg_per_m", "phase_deg", "settled"],
+              [r[:6] + [bool(r[6])] for r in all_rows], [None, "g", None, ".5g", ".6g", ".4g", None])
+    write_csv(out / "peaks.csv", ["seas", "dof", "fill", "way", "kind", "omega_rad_s", "amplitude_deg_per_m", "settled"],
+              [r[:7] + [bool(r[7])] for r in table], [None, None, "g", None, None, ".4f", ".4f", None])
     return lines, table
 
 

@@ -90,8 +90,19 @@ def rao_table(omegas, rao):
     return header, rows
 
 
-def write_csv(path, header, rows):
+def write_csv(path, header, rows, formats=None):
+    """The one CSV writer of whole tables: a header line, then a line a row; numbers in the
+    column's format spec (`formats`, default .8g), text as it is, booleans as 0 / 1. Returns path."""
+    def cell(v, spec):
+        if isinstance(v, str):
+            return v
+        if isinstance(v, (bool, np.bool_)):
+            return str(int(v))
+        return format(float(v), spec or ".8g")
+
+    specs = formats or [None] * len(header)
     with open(path, "w") as f:
         f.write(",".join(header) + "\n")
         for row in rows:
-            f.write(",".join(f"{v:.8g}" for v in row) + "\n")
+            f.write(",".join(cell(v, spec) for v, spec in zip(row, specs)) + "\n")
+    return path

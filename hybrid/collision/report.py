@@ -86,12 +86,11 @@ def table_rows(results, case):
 
 
 def write_table(path, rows):
+    from ..results import write_csv
+
     cols = COLUMNS + EXTRA
-    with open(path, "w") as f:
-        f.write(",".join(cols) + "\n")
-        for row in rows:
-            f.write(",".join(str(row[c]) if isinstance(row[c], str) else f"{float(row[c]):.6g}" for c in cols) + "\n")
-    return path
+    return write_csv(path, cols, [[row[c] if isinstance(row[c], str) else float(row[c]) for c in cols] for row in rows],
+                     [".6g"] * len(cols))
 
 
 def format_table(rows):

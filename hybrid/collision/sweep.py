@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..provenance import recompute_line, stale_reason
+from ..results import write_csv
 from . import run_collision
 from .case import dry_twin
 from .report import load_result, plot_energy_ratio, plot_pair, result_file, save_result
@@ -73,11 +74,11 @@ class CollisionSet:
             f"  {r.test:7s} {r.tank:4s} h_w/l_T {r.fill_ratio:.2f} u0 {r.u0:.1f} m/s: speed loss {r.speed_loss:.3f} "
             f"m/s over {r.pulse:.3f} s, crests {1e3 * r.crests[0]:.1f} / {1e3 * r.crests[1]:.1f} mm (delta "
             f"{r.delta_crests:.3f}), delta from the energy {r.delta:.3f}"))
-        lines = ["test,tank,fill_ratio,u0_m_s,speed_loss_m_s,pulse_s,X1_m,X2_m,log_decrement_crests,log_decrement"]
-        lines += [f"{r.test},{r.tank},{r.fill_ratio:g},{r.u0:g},{r.speed_loss:.6g},{r.pulse:.6g},{r.crests[0]:.6g},"
-                  f"{r.crests[1]:.6g},{r.delta_crests:.6g},{r.delta:.6g}" for r in runs]
-        path = self.out / "decrement_vof.csv"
-        path.write_text("\n".join(lines) + "\n")
+        path = write_csv(self.out / "decrement_vof.csv",
+                         ["test", "tank", "fill_ratio", "u0_m_s", "speed_loss_m_s", "pulse_s", "X1_m", "X2_m",
+                          "log_decrement_crests", "log_decrement"],
+                         [[r.test, r.tank, r.fill_ratio, r.u0, r.speed_loss, r.pulse, r.crests[0], r.crests[1],
+                           r.delta_crests, r.delta] for r in runs], [None, None, "g", "g"] + [".6g"] * 6)
         try:
             c, rms = fit(runs)
             say(f"fit: delta = {c[0]:.3f} + {c[1]:.3f} h_w/l_T + {c[2]:.3f} u0 (rms residual {rms:.3f}); "
@@ -90,7 +91,7 @@ class CollisionSet:
         """E_D of each wet test with the linear tanks at each log decrement, said a test a line and
         written to decrement_sensitivity.csv; returns its path."""
         say("sensitivity of E_D to the log decrement (linear tanks):")
-        lines = ["test,log_decrement,E_D_J,E_D_over_E_K0"]
+        rows = []
         for test in self.tests:
             if not test.wet:
                 continue
@@ -98,8 +99,7 @@ class CollisionSet:
             for d in decrements:
                 r = run_collision(self.case, test, "linear", log_decrement=d, duration=self.duration)
                 vals.append(r.deformation_energy)
-                lines.append(f"{test.name},{d:g},{r.deformation_energy:.6g},{r.deformation_energy / r.E_K0:.6g}")
+                rows.append([test.name, d, r.deformation_energy, r.deformation_energy / r.E_K0])
             say(f"  {test.name}: " + ", ".join(f"delta {d:g}: {v:.3f} J" for d, v in zip(decrements, vals)))
-        path = self.out / "decrement_sensitivity.csv"
-        path.write_text("\n".join(lines) + "\n")
-        return path
+        return write_csv(self.out / "decrement_sensitivity.csv", ["test", "log_decrement", "E_D_J", "E_D_over_E_K0"],
+                         rows, [None, "g", ".6g", ".6g"])
