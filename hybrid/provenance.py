@@ -159,9 +159,15 @@ def collision_provenance(case, test, model, duration):
     return Provenance(c, "none", digest({"test": test, "model": model, "duration": duration}))
 
 
-def recompute_line(what, reasons, total):
-    """One line: how many of `total` are made again and why (reasons: why -> count), or None."""
-    if not reasons:
+def recompute_line(what, reasons):
+    """One line: how many of the results are made again and why (reasons: one per result, None
+    where it is read back or new), or None if none is made again."""
+    reasons = list(reasons)
+    counts = {}
+    for r in reasons:
+        if r:
+            counts[r] = counts.get(r, 0) + 1
+    if not counts:
         return None
-    return (f"{what}: running {sum(reasons.values())} of {total} again: "
-            + "; ".join(f"{n} because {r}" for r, n in reasons.items()))
+    return (f"{what}: running {sum(counts.values())} of {len(reasons)} again: "
+            + "; ".join(f"{n} because {r}" for r, n in counts.items()))

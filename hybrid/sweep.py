@@ -204,13 +204,10 @@ def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, d
     run_dir = Path(out) / "runs"
     run_dir.mkdir(parents=True, exist_ok=True)
     provs = {s: for_run(case_path, s) for s in specs}
-    results, why = {}, {}
-    for s in specs:
-        results[s], reason = lookup(run_dir, s, provs[s])
-        if reason:
-            why[reason] = why.get(reason, 0) + 1
+    found = {s: lookup(run_dir, s, provs[s]) for s in specs}
+    results = {s: r for s, (r, _) in found.items()}
     todo = [s for s in specs if results[s] is None]
-    line = recompute_line(desc, why, len(specs))
+    line = recompute_line(desc, (why for _, why in found.values()))
     if line:
         print(line, flush=True)
     failed = {}

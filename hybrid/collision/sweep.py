@@ -26,13 +26,11 @@ class CollisionSet:
 
     def recompute_line(self):
         """One line: how many tests are run again because what made their stored result changed."""
-        why = {}
-        for test in self.tests:
+        def why(test):
             _, words, prov, path = self._where(test, self.model)
-            reason = None if path.exists() else stale_reason(self.out, words, prov, ".h5")
-            if reason:
-                why[reason] = why.get(reason, 0) + 1
-        return recompute_line("collide", why, len(self.tests))
+            return None if path.exists() else stale_reason(self.out, words, prov, ".h5")
+
+        return recompute_line("collide", (why(t) for t in self.tests))
 
     def one(self, test, model=None):
         """(result, read back?) of one test, run and stored if not on disk."""
