@@ -32,7 +32,6 @@ from pathlib import Path
 
 import numpy as np
 
-from hybrid.results import rao_of
 from hybrid.sweep import MultisineSpec, RunSpec, SweepError, done, run_sweep
 
 ROOT = Path(__file__).parents[1]
@@ -58,7 +57,7 @@ def specs_in_order(cells, start="rest"):
 
 def _roll_deg(r):
     """A regular run's roll RAO amplitude, deg/m, from its record."""
-    return np.degrees(abs(rao_of(r)[3]))
+    return np.degrees(abs(r.rao[3]))
 
 
 def multisine_specs(cells):
@@ -77,11 +76,11 @@ def report_multisine(ms_specs, specs, run_dir, jobs, case_path):
             continue
         cpu, parts, sub = _cost(r)
         cpus.append(cpu)
-        print(f"\nmultisine {100 * ms.fill:.0f} %: {r['duration_s']:.0f} s simulated, {cpu:.0f} s CPU "
-              f"({cpu / r['duration_s']:.3f} s per simulated s, {sub:,} VOF sub-steps)")
-        w = np.asarray(r["omega_rad_s"])
-        h = rao_of(r)[:, 3]
-        coh = np.asarray(r["coherence"])[:, 3]
+        print(f"\nmultisine {100 * ms.fill:.0f} %: {r.duration:.0f} s simulated, {cpu:.0f} s CPU "
+              f"({cpu / r.duration:.3f} s per simulated s, {sub:,} VOF sub-steps)")
+        w = r.omega
+        h = r.rao[:, 3]
+        coh = r.coherence[:, 3]
         print(f"{'omega':>6s} {'multisine (deg/m)':>17s} {'coherence':>9s} {'regular 1 m (deg/m)':>19s}")
         for om in OMEGAS:
             k = int(np.argmin(abs(w - om)))
@@ -113,7 +112,7 @@ def plot(png, case_path, ms_specs, specs, run_dir, cells):
         pts = [(s.omega, done(run_dir, s, case_path)) for s in specs if s.fill == fill]
         pts = sorted((w, r) for w, r in pts if r is not None)
         for settled, face in ((True, "C0"), (False, "none")):
-            sel = [(w, r) for w, r in pts if bool(r["settled"]) == settled]
+            sel = [(w, r) for w, r in pts if bool(r.settled) == settled]
             if sel:
                 ax.plot([w for w, _ in sel], [_roll_deg(r) for _, r in sel],
                         "o", mfc=face, mec="C0", ms=5,
@@ -140,9 +139,10 @@ def _children_cpu():
 
 def _cost(r):
     """A run's cost from its record: CPU seconds (wall where the record predates them) and the parts."""
-    cpu = r.get("cpu_time_s", r["wall_time_s"])
-    parts = {k: r.get(f"time_{k}_s") for k in ("tanks", "ship", "record")}
-    return cpu, parts, r.get("vof_substeps")
+    cpu = r.cpu_time
+    c = r.cost or {}
+    parts = {k: c.get(f"time_{k}_s") for k in ("tanks", "ship", "record")}
+    return cpu, parts, c.get("vof_substeps")
 
 
 def report(specs, run_dir, jobs, case_path):
@@ -153,29 +153,29 @@ def report(specs, run_dir, jobs, case_path):
     for s, r in sorted(fin, key=lambda x: (x[0].fill, x[0].omega)):
         roll = _roll_deg(r)
         cpu, parts, sub = _cost(r)
-        wall = r["wall_time_s"]
+        wall = r.wall_time
         share = (lambda k: f"{100 * parts[k] / wall:7.1f}" if parts[k] is not None else f"{'-':>7s}")
         # the tanks' share of the wall time, applied to the CPU time: a sub-step's cost on its own core
         per_sub = f"{1e3 * cpu * parts['tanks'] / wall / sub:7.2f}" if sub else f"{'-':>7s}"
-        print(f"{100 * s.fill:4.0f}% {s.omega:6.3f} {r['duration_s']:13.0f} {wall:9.1f} {cpu:8.1f} "
-              f"{cpu / r['duration_s']:8.3f} {sub or '-':>9} {per_sub} {share('tanks')} {share('ship')} "
-              f"{str(r['settled']):>8s} {roll:12.3f}")
+        print(f"{100 * s.fill:4.0f}% {s.omega:6.3f} {r.duration:13.0f} {wall:9.1f} {cpu:8.1f} "
+              f"{cpu / r.duration:8.3f} {sub or '-':>9} {per_sub} {share('tanks')} {share('ship')} "
+              f"{str(r.settled):>8s} {roll:12.3f}")
     if not fin:
         print("no finished runs")
         return
     cpu = sum(_cost(r)[0] for _, r in fin)
-    sim = sum(r["duration_s"] for _, r in fin)
-    unsettled = sum(not r["settled"] for _, r in fin)
+    sim = sum(r.duration for _, r in fin)
+    unsettled = sum(not r.settled for _, r in fin)
     print(f"\n{len(fin)} of {len(specs)} runs finished: {sim:.0f} s simulated in {cpu:.0f} s of run CPU time "
           f"({cpu / sim:.3f} s per simulated s, {cpu / len(fin):.0f} s a run); on {jobs} processes "
           f"{cpu / jobs / 3600:.2f} h; {unsettled} runs not settled in {MAX_DURATION:.0f} s")
-    timed = [r for _, r in fin if r.get("time_tanks_s") is not None]
+    timed = [r for _, r in fin if (r.cost or {}).get("time_tanks_s") is not None]
     if timed:
-        wall = sum(r["wall_time_s"] for r in timed)
-        parts = {k: sum(r[f"time_{k}_s"] for r in timed) for k in ("tanks", "ship", "record")}
-        sub = sum(r.get("vof_substeps", 0) for r in timed)
+        wall = sum(r.wall_time for r in timed)
+        parts = {k: sum(r.cost[f"time_{k}_s"] for r in timed) for k in ("tanks", "ship", "record")}
+        sub = sum(r.cost.get("vof_substeps", 0) for r in timed)
         rest = wall - sum(parts.values())
-        tank_cpu = sum(r["cpu_time_s"] * r["time_tanks_s"] / r["wall_time_s"] for r in timed)
+        tank_cpu = sum(r.cpu_time * r.cost["time_tanks_s"] / r.wall_time for r in timed)
         print(f"where the wall time of the {len(timed)} timed runs went ({wall:.0f} s): VOF tanks "
               f"{100 * parts['tanks'] / wall:.1f} % ({sub:,} sub-steps, {1e3 * tank_cpu / sub:.2f} ms of CPU each), "
               f"ship (wave force, Cummins steps, radiation memory) {100 * parts['ship'] / wall:.1f} %, "
@@ -222,7 +222,7 @@ def report_converged(specs, run_dir, case_path):
         if pt["kind"] in worst:
             worst[pt["kind"]] = max(worst[pt["kind"]], err)
         print(f"{100 * pt['fill']:3.0f} % {pt['omega_rad_s']:5.2f} rad/s {pt['kind']:8s}: {v:.3f} deg/m"
-              f"{'' if r['settled'] else ' (not settled)'} against {est:.3f} +- {pt['uncertainty_deg_per_m']:.3f}: {text}")
+              f"{'' if r.settled else ' (not settled)'} against {est:.3f} +- {pt['uncertainty_deg_per_m']:.3f}: {text}")
     ok = worst["peak"] <= study["peak_tolerance"] and worst["trough"] <= study["trough_tolerance_deg_per_m"]
     print(f"largest error: peaks {100 * worst['peak']:.1f} %, troughs {worst['trough']:.3f} deg/m: "
           f"{'within' if ok else 'NOT within'} the tolerances" + (f" ({missing} points without a run or an "
@@ -242,16 +242,16 @@ def report_against(specs, run_dir, other_dir, other_start, case_path):
         if not pairs:
             continue
         for s, a, b in pairs:
-            print(f"{100 * fill:3.0f} % {s.omega:5.2f} rad/s: {a['duration_s']:4.0f} s simulated against "
-                  f"{b['duration_s']:4.0f} s, roll {_roll_deg(a):.3f} against {_roll_deg(b):.3f} deg/m"
-                  f"{'' if a['settled'] else ' (not settled)'}{'' if b['settled'] else ' (other not settled)'}")
+            print(f"{100 * fill:3.0f} % {s.omega:5.2f} rad/s: {a.duration:4.0f} s simulated against "
+                  f"{b.duration:4.0f} s, roll {_roll_deg(a):.3f} against {_roll_deg(b):.3f} deg/m"
+                  f"{'' if a.settled else ' (not settled)'}{'' if b.settled else ' (other not settled)'}")
         peak = max(_roll_deg(b) for _, _, b in pairs)
-        both = [(s, a, b) for s, a, b in pairs if a["settled"] and b["settled"]]
+        both = [(s, a, b) for s, a, b in pairs if a.settled and b.settled]
         diffs = [abs(_roll_deg(a) - _roll_deg(b)) / peak for _, a, b in both]
         worst = max(zip(diffs, [s.omega for s, _, _ in both]), default=(float("nan"), float("nan")))
-        sim = [sum(p[i]["duration_s"] for p in pairs) for i in (1, 2)]
+        sim = [sum(p[i].duration for p in pairs) for i in (1, 2)]
         cpu = [sum(_cost(p[i])[0] for p in pairs) for i in (1, 2)]
-        unset = [sum(not p[i]["settled"] for p in pairs) for i in (1, 2)]
+        unset = [sum(not p[i].settled for p in pairs) for i in (1, 2)]
         print(f"{100 * fill:3.0f} %: {len(pairs)} runs; simulated {sim[0]:.0f} s against {sim[1]:.0f} s, CPU "
               f"{cpu[0]:.0f} s against {cpu[1]:.0f} s, not settled {unset[0]} against {unset[1]}; roll where both "
               f"settled ({len(both)}): largest difference {100 * worst[0]:.2f} % of the peak ({worst[1]:.2f} rad/s), "

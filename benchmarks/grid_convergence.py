@@ -158,7 +158,7 @@ def coupled_table(grids, run_dir, case_path, max_substep=None):
             for g in grids:
                 r = done(run_dir, coupled_spec(w, fill, g, max_substep), case_path)
                 vals.append(None if r is None else float(_roll_deg(r)))
-                settled.append(None if r is None else bool(r["settled"]))
+                settled.append(None if r is None else bool(r.settled))
             # the runs settle to 1 % of the roll window to window: differences below that are noise
             floor = 0.01 * max((v for v in vals if v is not None), default=0.0)
             rows.append((fill, w, kind, vals, settled, study(vals, grids, floor)))
@@ -194,7 +194,7 @@ def with_estimates(rows, ref):
 def time_check_table(run_dir, case_path):
     """Markdown: the roll at the time-check points against the sub-step cap, and the cost."""
     pts, cells, caps = TIME_CHECK
-    out = [f"| fill | omega (rad/s) | sub-step cap | roll (deg/m) | change from the finest cap | sub-steps per "
+    out = ["| fill | omega (rad/s) | sub-step cap | roll (deg/m) | change from the finest cap | sub-steps per "
            "simulated s |", "|---|---|---|---:|---:|---:|"]
     for fill, w in pts:
         recs = [done(run_dir, coupled_spec(w, fill, cells, cap), case_path) for cap in caps]
@@ -205,8 +205,8 @@ def time_check_table(run_dir, case_path):
             v = _roll_deg(r)
             change = "-" if finest is None else f"{100 * (v - _roll_deg(finest)) / _roll_deg(finest):+.2f} %"
             label = "none (CFL, body force)" if cap is None else f"{cap:g} s"
-            out.append(f"| {100 * fill:.0f} % | {w:.2f} | {label} | {v:.4f}{'' if r['settled'] else '*'} | {change} | "
-                       f"{r['vof_substeps'] / r['duration_s'] / 2:.1f} |")
+            out.append(f"| {100 * fill:.0f} % | {w:.2f} | {label} | {v:.4f}{'' if r.settled else '*'} | {change} | "
+                       f"{r.cost['vof_substeps'] / r.duration / 2:.1f} |")
     out += ["", f"Grid {cells[0]} x {cells[1]}; sub-steps per simulated second of one section (two sections "
             "per run); the coupling step is 0.1 s."]
     return "\n".join(out) + "\n"
@@ -215,7 +215,6 @@ def time_check_table(run_dir, case_path):
 def markdown(rows, forced, grids, chosen, costs, held=None, timing=None):
     """The study as markdown. rows: the runs as they go by default, with the estimates of `held`
     (the same points with the sub-step held to HELD_SUBSTEP: their table comes first) where given."""
-    names = [f"{g[0]} x {g[1]}" for g in grids]
     out = []
     if held is not None:
         out += [f"Sub-step held to at most {HELD_SUBSTEP:g} s (a refinement in space alone: the reference):", ""]
@@ -387,8 +386,8 @@ def main():
         for g in grids:
             recs = [done(run_dir, s, a.case) for s in coupled_specs([g], cap)]
             recs = [r for r in recs if r is not None]
-            cost.append((len(recs), sum(r.get("cpu_time_s", r["wall_time_s"]) for r in recs),
-                         sum(r["duration_s"] for r in recs)))
+            cost.append((len(recs), sum(r.cpu_time for r in recs),
+                         sum(r.duration for r in recs)))
         costs.append((label, cost))
     chosen = default_grid(rows, grids)
     md = markdown(rows, forced if any(forced) else None, grids, chosen, costs, held, time_check_table(run_dir, a.case))

@@ -135,7 +135,6 @@ def amplitude_section(case, jobs, cells=(24, 17)):
     """The VOF tanks' roll RAO near the 18 % tank resonance at 0.25, 1 and 2 m waves."""
     import matplotlib.pyplot as plt
 
-    from hybrid.results import rao_of
     from hybrid.setup import Setup, frequency_domain
     from hybrid.sweep import RunSpec, run_sweep
 
@@ -151,8 +150,8 @@ def amplitude_section(case, jobs, cells=(24, 17)):
     lines = ["| wave amplitude | " + " | ".join(f"{w:.2f}" for w in ws) + " |", "|---|" + "---:|" * len(ws)]
     for a in amps:
         r = [x for s, x in zip(specs, res) if s.amplitude == a]
-        roll = [math.degrees(abs(rao_of(x)[3])) for x in r]
-        flag = ["" if x["settled"] else "*" for x in r]
+        roll = [math.degrees(abs(x.rao[3])) for x in r]
+        flag = ["" if x.settled else "*" for x in r]
         ax.plot(ws, roll, "o-", ms=3, label=f"TD VOF, {a:g} m")
         lines.append(f"| {a:g} m | " + " | ".join(f"{v:.3f}{f}" for v, f in zip(roll, flag)) + " |")
     ax.set_xlabel("omega (rad/s)")

@@ -21,7 +21,7 @@ import numpy as np
 
 from .plots import plot_raos
 from .rao import peaks_and_troughs
-from .results import rao_of, write_csv
+from .results import write_csv
 from .setup import Setup, frequency_domain, plane_for_heading
 from .sweep import MultisineSpec, RunSpec, run_sweep
 from .tanks import build_tanks
@@ -91,8 +91,8 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
         way = "TD linear" if spec.model == "linear" else "TD VOF"
         w, rows, settled = curves.setdefault((name, spec.fill, way), ([], [], []))
         w.append(spec.omega)
-        rows.append(rao_of(r))
-        settled.append(bool(r["settled"]))
+        rows.append(r.rao)
+        settled.append(bool(r.settled))
     for k, (w, rows, *settled) in list(curves.items()):
         curves[k] = (np.asarray(w), np.asarray(rows), np.asarray(settled[0] if settled else [True] * len(w), bool))
     return write_outputs(case, curves, fills, out, headings)

@@ -8,7 +8,7 @@ import numpy as np
 from irf import DOFS
 
 from .rao import peaks_and_troughs
-from .results import rao_of, rao_table, write_csv
+from .results import rao_table, write_csv
 from .setup import frequency_domain, plane_for_heading
 from .sweep import MultisineSpec, RunSpec, run_sweep
 
@@ -42,7 +42,7 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, t
                      start=start) for w in omegas]
     res = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
                     desc="RAO (time domain)")
-    return omegas, np.array([rao_of(r) for r in res]), None, [r["omega_rad_s"] for r in res if not r["settled"]]
+    return omegas, np.array([r.rao for r in res]), None, [r.omega for r in res if not r.settled]
 
 
 def write_curve(out, setup, omegas, rao, coherence, heading_deg, label, title):

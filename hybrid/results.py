@@ -1,11 +1,16 @@
-"""Run records: what a finished run gives (its RAO, whether it settled, what it cost) as a typed
-record with its JSON form (to_json; rao_of reads the RAO back from it), and the one CSV writer
-of RAO tables.
+"""Run records: what a finished run gives (its RAO, whether it settled, what it cost, and what made
+it: spec and provenance) as a typed record, one per kind of run: RegularResult (a regular wave),
+IrregularResult (a multisine or an irregular sea; the collision tests have theirs in
+hybrid.collision.report). One save / load pair writes and reads a record's JSON file (its time
+histories are in the .h5 beside it), and one CSV writer makes every table.
 """
 from __future__ import annotations
 
+import json
 import math
-from dataclasses import dataclass
+import os
+from dataclasses import dataclass, fields
+from pathlib import Path
 
 import numpy as np
 
@@ -26,12 +31,23 @@ class RegularResult:
     wall_time: float
     history: dict | None = None
     cost: dict | None = None         # CoupledRun.timing_attrs(): CPU time, where the wall time went
+    spec: dict | None = None         # the sweep's RunSpec as a dict, once the run is stored
+    provenance: dict | None = None   # hybrid.provenance.Provenance.to_json(), once stored
+
+    _JSON = {"omega": "omega_rad_s", "amplitude": "amplitude_m", "heading_deg": "heading_deg",
+             "settled": "settled", "change": "window_change", "duration": "duration_s",
+             "wall_time": "wall_time_s"}
 
     def to_json(self):
         return {"omega_rad_s": self.omega, "amplitude_m": self.amplitude, "heading_deg": self.heading_deg,
                 "rao_real": self.rao.real.tolist(), "rao_imag": self.rao.imag.tolist(), "settled": self.settled,
                 "window_change": self.change, "duration_s": self.duration, **(self.cost or {}),
-                "wall_time_s": self.wall_time}
+                "wall_time_s": self.wall_time, **_stored(self)}
+
+    @property
+    def cpu_time(self):
+        """CPU seconds of the run (its wall time for records made before CPU time was kept)."""
+        return (self.cost or {}).get("cpu_time_s", self.wall_time)
 
     def summary_lines(self):
         """The RAO per DOF (m/m, deg/m) with its phase, and whether the run settled."""
@@ -61,18 +77,58 @@ class IrregularResult:
     wall_time: float
     history: dict | None = None
     cost: dict | None = None       # CoupledRun.timing_attrs()
+    spec: dict | None = None
+    provenance: dict | None = None
+
+    _JSON = {"duration": "duration_s", "wall_time": "wall_time_s"}
+    _ARRAYS = {"omega": "omega_rad_s", "coherence": "coherence", "spectrum": "spectrum_m2s"}
 
     def to_json(self):
         return {"omega_rad_s": self.omega.tolist(), "rao_real": self.rao.real.tolist(),
                 "rao_imag": self.rao.imag.tolist(), "coherence": self.coherence.tolist(),
                 "spectrum_m2s": self.spectrum.tolist(), "duration_s": self.duration, **(self.cost or {}),
-                "wall_time_s": self.wall_time}
+                "wall_time_s": self.wall_time, **_stored(self)}
+
+    settled = True                 # analysed over whole periods of a periodic sea: nothing to settle
+    cpu_time = RegularResult.cpu_time
 
 
-def rao_of(d):
-    """The complex RAO (exp(+i w t), per metre; rad/m for rotations) of a stored record's JSON:
-    (6,) for a regular run, (n, 6) for an irregular one."""
-    return np.asarray(d["rao_real"], float) + 1j * np.asarray(d["rao_imag"], float)
+def _stored(rec):
+    return {k: getattr(rec, k) for k in ("spec", "provenance") if getattr(rec, k) is not None}
+
+
+def _from_json(d):
+    """The record a stored JSON dict holds; KeyError / TypeError / ValueError if it is not one."""
+    cls = IrregularResult if "coherence" in d else RegularResult
+    kw = {f: d[k] for f, k in cls._JSON.items()}
+    kw.update({f: np.asarray(d[k], float) for f, k in getattr(cls, "_ARRAYS", {}).items()})
+    kw["rao"] = np.asarray(d["rao_real"], float) + 1j * np.asarray(d["rao_imag"], float)
+    taken = set(cls._JSON.values()) | set(getattr(cls, "_ARRAYS", {}).values()) | {"rao_real", "rao_imag"}
+    kw["spec"], kw["provenance"] = d.get("spec"), d.get("provenance")
+    kw["cost"] = {k: v for k, v in d.items() if k not in taken and k not in ("spec", "provenance")} or None
+    names = {f.name for f in fields(cls)}
+    return cls(**{k: v for k, v in kw.items() if k in names})
+
+
+def save(record, path):
+    """Write a record's JSON file atomically (a run killed while writing leaves no half file)."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(json.dumps(record.to_json()))
+    os.replace(tmp, path)
+    return path
+
+
+def load(path):
+    """The record stored in `path` (RegularResult or IrregularResult); ValueError naming the file
+    if it is missing, damaged or not a run record."""
+    try:
+        d = json.loads(Path(path).read_text())
+        if not isinstance(d, dict):
+            raise ValueError("not a JSON object")
+        return _from_json(d)
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise ValueError(f"{path} is damaged or not a run record ({type(e).__name__}: {e})") from None
 
 
 def rao_table(omegas, rao):

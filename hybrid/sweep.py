@@ -15,15 +15,13 @@ from __future__ import annotations
 import json
 import logging
 import math
-import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-import numpy as np
 
 from .provenance import for_run, recompute_line, stale_reason
-from .results import rao_of
+from .results import load, save
 
 
 def _key_parts(spec, after_heading=()):
@@ -114,11 +112,9 @@ class MultisineSpec:
         return harmonics(self.period, self.band)
 
     def curve(self, result):
-        """(omega, RAO (n, 6), coherence (n, 6)) of a finished run at its harmonics."""
-        w = np.asarray(result["omega_rad_s"])
-        keep = (w >= self.band[0]) & (w <= self.band[1])
-        rao = rao_of(result)
-        return w[keep], rao[keep], np.asarray(result["coherence"])[keep]
+        """(omega, RAO (n, 6), coherence (n, 6)) of a finished run (an IrregularResult) at its harmonics."""
+        keep = (result.omega >= self.band[0]) & (result.omega <= self.band[1])
+        return result.omega[keep], result.rao[keep], result.coherence[keep]
 
 
 _setups = {}
@@ -129,7 +125,7 @@ def _stem(spec, prov):
 
 
 def run_one(case_path, spec: RunSpec, run_dir, prov=None):
-    """Run one spec (in whatever process) and write its files; returns the result's JSON dict."""
+    """Run one spec (in whatever process) and write its files; returns its record (hybrid.results)."""
     from .case import load_case
     from .runs import run_regular
     from .setup import Setup, plane_for_heading
@@ -154,24 +150,22 @@ def run_one(case_path, spec: RunSpec, run_dir, prov=None):
     else:
         res = run_regular(setup, spec.omega, amplitude=spec.amplitude, heading_deg=spec.heading_deg, path=path,
                           plane=plane, max_duration=spec.max_duration, start=spec.start)
-    d = res.to_json()
-    d["spec"] = asdict(spec)
-    d["provenance"] = prov.to_json()
-    tmp = run_dir / f".{stem}.json.tmp"
-    tmp.write_text(json.dumps(d))
-    os.replace(tmp, run_dir / f"{stem}.json")
-    return d
+    res.history = None                 # in the .h5; a record carries what the JSON does
+    # as the JSON file holds them (tuples as lists): a record run now equals the one read back later
+    res.spec, res.provenance = json.loads(json.dumps(asdict(spec))), prov.to_json()
+    save(res, run_dir / f"{stem}.json")
+    return res
 
 
 def _read(path):
-    """A stored result, or None with a one-line warning if the file is damaged."""
+    """A stored record, or None with a one-line warning if the file is damaged."""
     try:
-        d = json.loads(path.read_text())
-        if not isinstance(d, dict) or "provenance" not in d:
-            raise ValueError("not a run result")
-        return d
-    except (OSError, ValueError) as e:
-        logging.getLogger("hybrid").warning("%s is damaged (%s): running it again", path, e)
+        rec = load(path)
+        if rec.provenance is None:
+            raise ValueError(f"{path} is damaged (no provenance)")
+        return rec
+    except ValueError as e:
+        logging.getLogger("hybrid").warning("%s: running it again", e)
         return None
 
 
@@ -196,7 +190,7 @@ class SweepError(RuntimeError):
 
 
 def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, desc="runs"):
-    """All specs' results (JSON dicts) in the order given; finished ones are read back. A run that
+    """All specs' records (hybrid.results) in the order given; finished ones are read back. A run that
     fails does not stop the others: they go on, and at the end one SweepError names every failed
     run and why (its time histories so far stay in its .h5; a rerun tries it again)."""
     from tqdm import tqdm

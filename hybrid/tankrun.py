@@ -2,7 +2,7 @@
 
 The TOML (every key validated):
 
-    [tank]    breadth, height, fill_depth (m), cells = [nx, ny], walls = "no-slip" | "slip"
+    [tank]    breadth, height, fill_depth_m (older name fill_depth), cells = [nx, ny], walls = "no-slip" | "slip"
     [liquid]  density (kg/m^3), viscosity (m^2/s, kinematic); default fresh water
     [gas]     the same; default air
     [motion]  kind = "harmonic": dof = "sway" | "heave" | "roll", amplitude (m or rad), omega (rad/s),
@@ -86,12 +86,12 @@ def load_tank_case(path):
     tk = root.table("tank")
     breadth = tk.get("breadth", float, positive=True)
     height = tk.get("height", float, positive=True)
-    fill = tk.get("fill_depth", float, positive=True)
+    fill = tk.get_named(("fill_depth_m", "fill_depth"), float, positive=True)
     cells = tk.get("cells", list, positive=True, length=2)
     walls = tk.get("walls", str, "no-slip", choices=("no-slip", "slip"))
     tk.done()
     if fill >= height:
-        raise CaseError(f"{path}: [tank] fill_depth ({fill} m) must be below height ({height} m)")
+        raise CaseError(f"{path}: [tank] fill_depth_m ({fill} m) must be below height ({height} m)")
     if any(c != int(c) or c < 4 for c in cells):
         raise CaseError(f"{path}: [tank] cells must be two integers >= 4, got {cells}")
     fluids = {}
@@ -206,7 +206,7 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
 def plot_tank_run(path, result, probes):
     from .plots import plt
 
-    rows, cols = result["rows"], result["columns"]
+    rows = result["rows"]
     t = rows[:, 0]
     pick = np.unique(np.linspace(0, len(result["snapshots"]) - 1, 6).round().astype(int))
     snaps = [result["snapshots"][i] for i in pick]

@@ -5,6 +5,7 @@ import time
 import numpy as np
 import pytest
 
+from hybrid.results import IrregularResult, RegularResult
 from hybrid.sweep import RunSpec, SweepError, run_sweep
 
 
@@ -30,8 +31,14 @@ def test_a_failed_run_does_not_stop_the_others(coarse_fpso, tmp_path):
     assert sorted(p.name for p in (out / "runs").glob("*.json")) == sorted(stored(out, s).name for s in good)
     stamps = [stored(out, s).stat().st_mtime_ns for s in good]
     again = run_sweep(case.path, good, out, progress=False)
-    assert [r["spec"]["omega"] for r in again] == [0.45, 0.7]
+    assert [r.spec["omega"] for r in again] == [0.45, 0.7]
+    assert all(isinstance(r, RegularResult) and r.provenance is not None for r in again)
     assert stamps == [stored(out, s).stat().st_mtime_ns for s in good]
+
+
+def raos(records):
+    """The RAOs of a list of records, comparable with ==."""
+    return [r.rao.tolist() for r in records]
 
 
 def stored(out, spec):
@@ -69,11 +76,11 @@ def test_an_edited_case_is_run_again_and_says_why(coarse_fpso, tmp_path, capsys)
     path.write_text(path.read_text().replace("roll_damping_ratio = 0.10", "roll_damping_ratio = 0.30"))
     after = run_sweep(path, todo, out, progress=False)
     assert "running 2 of 2 again: 2 because the case changed" in capsys.readouterr().out
-    roll = lambda r: abs(complex(r["rao_real"][3], r["rao_imag"][3]))
+    roll = lambda r: abs(r.rao[3])
     for b, a in zip(before, after):
         assert roll(a) < 0.9 * roll(b)            # three times the damping: a lower roll at the peak
     again = run_sweep(path, todo, out, progress=False)
-    assert again == after and "again" not in capsys.readouterr().out
+    assert raos(again) == raos(after) and "again" not in capsys.readouterr().out
 
 
 def test_two_cases_share_one_out_and_keep_their_own_results(coarse_fpso, tmp_path, capsys):
@@ -83,11 +90,11 @@ def test_two_cases_share_one_out_and_keep_their_own_results(coarse_fpso, tmp_pat
     out = tmp_path / "shared"
     ra = run_sweep(a, todo, out, progress=False)
     rb = run_sweep(b, todo, out, progress=False)
-    assert ra != rb and len(list((out / "runs").glob("*.json"))) == 2
+    assert raos(ra) != raos(rb) and len(list((out / "runs").glob("*.json"))) == 2
     stamps = sorted(p.stat().st_mtime_ns for p in (out / "runs").glob("*.json"))
     capsys.readouterr()
-    assert run_sweep(a, todo, out, progress=False) == ra       # each reads its own back, nothing is redone
-    assert run_sweep(b, todo, out, progress=False) == rb
+    assert raos(run_sweep(a, todo, out, progress=False)) == raos(ra)      # each reads its own back, nothing is redone
+    assert raos(run_sweep(b, todo, out, progress=False)) == raos(rb)
     assert sorted(p.stat().st_mtime_ns for p in (out / "runs").glob("*.json")) == stamps
 
 
@@ -103,7 +110,7 @@ def test_a_damaged_result_file_is_run_again_with_a_warning(coarse_fpso, tmp_path
     with caplog.at_level("WARNING"):
         (again,) = run_sweep(case.path, todo, out, progress=False)
     assert [r.message for r in caplog.records if "damaged" in r.getMessage()] != []
-    assert again["rao_real"] == first["rao_real"] and again["rao_imag"] == first["rao_imag"]
+    assert raos([again]) == raos([first])
 
 
 def test_dask_sweep_killed_halfway_then_rerun(coarse_fpso, tmp_path):
@@ -128,14 +135,14 @@ def test_dask_sweep_killed_halfway_then_rerun(coarse_fpso, tmp_path):
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
         with distributed.Client(cluster) as client:
             results = run_sweep(case.path, todo, out, scheduler=client, progress=False)
-    assert [r["spec"]["omega"] for r in results] == [s.omega for s in todo]
+    assert [r.spec["omega"] for r in results] == [s.omega for s in todo]
     after = {p.name: p.stat().st_mtime_ns for p in runs.glob("*.json")}
     assert len(after) == len(todo)
     for name, stamp in first.items():
         assert after[name] == stamp                       # not done twice
     # the same sweep on local processes reads everything back
     again = run_sweep(case.path, todo, out, jobs=2, progress=False)
-    assert again == results
+    assert raos(again) == raos(results)
 
 
 def _close_after(client, cluster, runs, n):
@@ -160,9 +167,9 @@ def test_multisine_run_in_a_sweep_gives_the_frequency_domain_rao(coarse_fpso, tm
     assert spec.key.startswith("linear_fill37_h90_ms-hs2-p125.66") and spec.key != specs([0.5])[0].key
     out = tmp_path / "ms"
     (r,) = run_sweep(case.path, [spec], out, progress=False)
-    w = np.asarray(r["omega_rad_s"])
-    rao = np.asarray(r["rao_real"]) + 1j * np.asarray(r["rao_imag"])
-    coh = np.asarray(r["coherence"])
+    w = r.omega
+    rao = r.rao
+    coh = r.coherence
     sel = (w > 0.29) & (w < 1.17)
     assert np.allclose(w[sel], 0.05 * np.arange(6, 24))        # the harmonics, no leakage bins between
     fd = frequency_domain(Setup.build(case, fill=0.37, model="linear", db=db), w[sel])
@@ -172,5 +179,7 @@ def test_multisine_run_in_a_sweep_gives_the_frequency_domain_rao(coarse_fpso, tm
         err = np.abs(rao[sel, i] - fd[:, i])[good].max() / np.abs(fd[:, i]).max()
         assert err < 0.05, (i, err)
     stamp = stored(out, spec).stat().st_mtime_ns
-    assert run_sweep(case.path, [spec], out, progress=False)[0]["rao_real"] == r["rao_real"]
+    (back,) = run_sweep(case.path, [spec], out, progress=False)
+    assert isinstance(back, IrregularResult) and raos([back]) == raos([r])
+    assert np.array_equal(back.coherence, r.coherence) and back.spec == r.spec
     assert stored(out, spec).stat().st_mtime_ns == stamp

@@ -44,7 +44,8 @@ def test_run_writes_csv_hdf5_and_plot(tmp_path):
 
 
 @pytest.mark.parametrize("old,new,match", [
-    ("fill_depth = 0.35", "fill_depth = 0.9", "fill_depth"),
+    ("fill_depth_m = 0.35", "fill_depth_m = 0.9", "fill_depth_m"),
+    ("fill_depth_m = 0.35", "fill_depth_m = 0.35\nfill_depth = 0.35", "fill_depth"),
     ('dof = "sway"', 'dof = "surge"', "dof: must be one of"),
     ("amplitude = 0.005", "amplitud = 0.005", "amplitude: missing"),
     ("output_interval = 0.01", "output_interval = 0.01\noutput_every = 2", r"unknown key\(s\) output_every"),
@@ -54,6 +55,11 @@ def test_run_writes_csv_hdf5_and_plot(tmp_path):
 def test_bad_input_is_named(tmp_path, old, new, match):
     with pytest.raises(CaseError, match=match):
         load_tank_case(_quick(tmp_path, **{old: new}))
+
+
+def test_the_older_key_fill_depth_still_loads(tmp_path):
+    old = load_tank_case(_quick(tmp_path, **{"fill_depth_m = 0.35": "fill_depth = 0.30"}))
+    assert old["tank"].fill_depth == 0.30
 
 
 def test_a_failed_run_keeps_what_it_wrote(tmp_path, monkeypatch):

@@ -15,7 +15,6 @@ def test_rest_stays_at_rest_and_carries_its_weight():
         loads = t.advance(0.005, m)
         umax = max(umax, np.max(np.abs(t.u)), np.max(np.abs(t.v)))
     assert umax < 1e-8
-    dy = 0.7 / 12
     liquid_height = 0.35
     weight = (1000.0 * liquid_height + 1.0 * (0.7 - liquid_height)) * 1.0 * 9.81
     assert loads.force_y == pytest.approx(-weight, rel=1e-9)

@@ -10,16 +10,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.integrate import RK45
 
 from ..case import TANK_MODELS as MODELS
 from ..simulate import coupling_step
-from .case import CollisionCase, CollisionTest, ShipModel
 from .contact import FoamContact
 from .ships import ShipBody, cross, rotation
 from .sloshing import graham_rodriguez
+
+if TYPE_CHECKING:                  # the case's types name the arguments; nothing of case.py runs here
+    from .case import CollisionCase, CollisionTest, ShipModel
 
 TANK_MODELS = tuple(m for m in MODELS if m != "none")     # a collision's tanks always hold their water
 

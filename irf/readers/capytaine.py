@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..database import DOFS, HydroDatabase
+from ..database import HydroDatabase
 
 _CPT_DOFS = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
 
