@@ -3,15 +3,47 @@
 from __future__ import annotations
 
 import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
 
 from .case import TANK_MODELS
+from .checks import QUANTITIES, InputError, problem
+from .failures import EXIT_CODES
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        """One line, not the usage block: the flag and what is wrong with it."""
+        print(f"{self.prog}: error: {message} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(2)
+
+
+def number(quantity, **extra):
+    """An argparse type: a number within the limits of hybrid.checks.QUANTITIES[quantity]."""
+    lim, unit = QUANTITIES[quantity]
+
+    def parse(text):
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        why = problem(v, **{**lim, **extra})
+        if why:
+            raise argparse.ArgumentTypeError(why + (f" ({unit})" if unit else ""))
+        return int(v) if lim.get("integer") else v
+    parse.__name__ = quantity          # argparse names the type in its message
+    return parse
 
 
 def build_parser():
-    p = argparse.ArgumentParser(prog="hybrid", description=(
+    p = _Parser(prog="hybrid", description=(
         "Ship motions in waves coupled with tank sloshing: BEM coefficients, retardation functions, "
-        "Cummins time domain with VOF tanks, frequency-domain RAOs."))
-    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+        "Cummins time domain with VOF tanks, frequency-domain RAOs."),
+        epilog="exit codes: " + "; ".join(f"{k} {v}" for k, v in EXIT_CODES.items()))
+    p.add_argument("--debug", action="store_true", help="show the traceback of a failure")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     b = sub.add_parser("bem", help="run Capytaine for the case's hull (cached next to the case)")
     b.add_argument("case", help="case file (TOML), e.g. cases/fpso.toml")
     b.add_argument("--force", action="store_true", help="recompute even if the cache matches")
@@ -32,15 +64,16 @@ def build_parser():
     k.set_defaults(command="tank")
 
     def tank_options(q, damping=True):
-        q.add_argument("--fill-fraction", "--fill", dest="fill", type=float,
+        q.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"),
                        help="filling, a fraction of the tank height (default: the case's first)")
         q.add_argument("--tank", choices=TANK_MODELS, help="tank model (default: the case's)")
-        q.add_argument("--heading", type=float, default=90.0, help="deg, direction waves travel to: 90 beam, 180 head")
-        q.add_argument("--amplitude", type=float, help="wave amplitude, m (default: the case's)")
-        q.add_argument("--roll-damping-ratio", "--gamma", dest="roll_damping_ratio", type=float,
+        q.add_argument("--heading", type=number("heading_deg"), default=90.0, help="deg, direction waves travel to: 90 beam, 180 head")
+        q.add_argument("--amplitude", type=number("amplitude"), help="wave amplitude, m (default: the case's)")
+        q.add_argument("--roll-damping-ratio", "--gamma", dest="roll_damping_ratio", type=number("roll_damping_ratio"),
                        help="roll damping ratio, a fraction of critical (default: the case's)")
         if damping:
-            q.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping_ratio", type=float,
+            q.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping_ratio",
+                           type=number("tank_damping_ratio"),
                            help="damping ratio of the linear sloshing modes, a fraction of critical")
         q.add_argument("--out", help="output path")
         q.add_argument("--quiet", action="store_true")
@@ -50,7 +83,7 @@ def build_parser():
 
     u = sub.add_parser("run", help="one regular-wave run of the ship with its tanks (HDF5)")
     u.add_argument("case")
-    u.add_argument("--omega", type=float, required=True, help="wave frequency, rad/s")
+    u.add_argument("--omega", type=number("omega"), required=True, help="wave frequency, rad/s")
     u.add_argument("--plot", action="store_true", help="PNG of the time histories")
     tank_options(u)
     u.set_defaults(command="run")
@@ -60,9 +93,9 @@ def build_parser():
                    help="time: one regular-wave run per frequency; multisine: one run in a periodic white-noise "
                         "sea on the grid's spacing, its cross-spectral RAO and coherence")
     a.add_argument("--omega", default="0.3:1.2:19", help="START:STOP:N in rad/s (default 0.3:1.2:19)")
-    a.add_argument("--hs", type=float, help="multisine: significant wave height, m (default 4)")
-    a.add_argument("--periods", type=int, default=2, help="multisine: periods analysed after 200 s (default 2)")
-    a.add_argument("--jobs", type=int, default=1, help="parallel processes for the time domain")
+    a.add_argument("--hs", type=number("hs"), help="multisine: significant wave height, m (default 4)")
+    a.add_argument("--periods", type=number("count"), default=2, help="multisine: periods analysed after 200 s (default 2)")
+    a.add_argument("--jobs", type=number("count"), default=1, help="parallel processes for the time domain")
     a.add_argument("--scheduler", help="address of a Dask distributed scheduler to run the time domain on "
                                        "(pip install dask[distributed])")
     tank_options(a)
@@ -70,19 +103,19 @@ def build_parser():
     c = sub.add_parser("compare", help="RAOs per filling four ways: FD frozen, FD linear, TD linear, "
                                         "TD VOF; and TD VOF from one multisine run")
     c.add_argument("case")
-    c.add_argument("--fill-fraction", "--fill", dest="fill", type=float, action="append",
+    c.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"), action="append",
                    help="filling, a fraction of the tank height (repeatable; default the case's)")
     c.add_argument("--quick", action="store_true", help="coarse VOF grids and about 12 frequencies")
     c.add_argument("--seas", action="append", choices=("beam", "head"), help="default both")
-    c.add_argument("--amplitude", type=float, help="wave amplitude of the time-domain runs, m")
-    c.add_argument("--jobs", type=int, default=1)
+    c.add_argument("--amplitude", type=number("amplitude"), help="wave amplitude of the time-domain runs, m")
+    c.add_argument("--jobs", type=number("count"), default=1)
     c.add_argument("--scheduler", help="Dask scheduler address")
     c.add_argument("--out")
     c.add_argument("--quiet", action="store_true")
     c.set_defaults(command="compare")
     n = sub.add_parser("tanks", help="natural frequencies of the tanks (seed 002 Table I) and the free-surface GM loss")
     n.add_argument("case")
-    n.add_argument("--fill-fraction", "--fill", dest="fill", type=float, action="append",
+    n.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"), action="append",
                    help="filling, a fraction of the tank height (repeatable; default the case's)")
     n.set_defaults(command="tanks")
     x = sub.add_parser("collide", help="ship collision tests with sloshing (seed 000): table, histories, figures")
@@ -90,8 +123,8 @@ def build_parser():
     x.add_argument("--tank", choices=tuple(m for m in TANK_MODELS if m != "none"), default="linear",
                    help="the striking ship's tanks in the wet tests (dry tests always carry fixed masses)")
     x.add_argument("--test", action="append", help="test name (repeatable; default all)")
-    x.add_argument("--duration", type=float, help="s simulated from first contact (default the case's)")
-    x.add_argument("--decrement", type=float, nargs="+", help="log decrements for a sensitivity run of E_D (linear)")
+    x.add_argument("--duration", type=number("duration"), help="s simulated from first contact (default the case's)")
+    x.add_argument("--decrement", type=number("log_decrement"), nargs="+", help="log decrements for a sensitivity run of E_D (linear)")
     x.add_argument("--fit-decrement", action="store_true",
                    help="measure each wet tank's sloshing decrement on a VOF section and fit delta(h_w/l_T, u0)")
     x.add_argument("--pair", help="wet test whose force figure to draw with its dry twin (default the first)")
@@ -99,3 +132,33 @@ def build_parser():
     x.add_argument("--quiet", action="store_true")
     x.set_defaults(command="collide")
     return p
+
+
+def writable(d, flag="--out"):
+    """Folder d, made if need be, once a file could be written in it; InputError naming the flag if not."""
+    import tempfile
+
+    d = Path(d)
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=d):
+            pass
+    except OSError as e:
+        raise InputError(f"{flag} {d}: cannot write there ({e.strerror or e}); give a folder you can write to") from None
+    return d
+
+
+def omega_grid(text, db_omega):
+    """START:STOP:N (rad/s) inside the database's frequencies."""
+    try:
+        start, stop, n = text.split(":")
+        start, stop, n = float(start), float(stop), int(n)
+    except ValueError:
+        raise InputError(f"--omega {text!r}: give START:STOP:N in rad/s, e.g. 0.3:1.2:19") from None
+    if not (0 < start < stop < np.inf) or n < 2:
+        raise InputError(f"--omega {text!r}: need 0 < START < STOP (finite) and N >= 2")
+    lo, hi = float(db_omega[0]), float(db_omega[-1])
+    if start < lo * (1 - 1e-9) or stop > hi * (1 + 1e-9):
+        raise InputError(f"--omega {text!r}: the database has {lo:.4g} to {hi:.4g} rad/s; keep START and STOP "
+                        "inside, or extend [bem] omega_ranges and rerun hybrid bem")
+    return np.linspace(start, stop, n)

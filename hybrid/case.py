@@ -15,12 +15,13 @@ from pathlib import Path
 
 import numpy as np
 
+from .checks import InputError, limits, problem
 
 BEM_VERSION = 2      # bump when the BEM front end changes its results: old caches are then redone
 TANK_MODELS = ("none", "rigid", "linear", "vof")   # the one list: case files, flags, hybrid.tanks
 
 
-class CaseError(ValueError):
+class CaseError(InputError):
     """A case file that cannot be used; the message says which key and how to fix it."""
 
 
@@ -35,28 +36,29 @@ class _Table:
     def _err(self, key, msg):
         return CaseError(f"{self.source}: [{self.where}] {key}: {msg}")
 
-    def get(self, key, kind, default=..., *, positive=False, nonneg=False, choices=None, length=None):
+    def get(self, key, kind, default=..., *, positive=False, nonneg=False, choices=None, length=None,
+            quantity=None, **lim):
+        """The value of key checked as `kind`; numbers (and lists' items) within the limits
+        (hybrid.checks.problem: positive, nonneg, below, integer, inf, angle, ...) of `quantity`."""
         self.used.add(key)
         if key not in self.data:
             if default is ...:
                 raise self._err(key, "missing; add it to the case file")
             return default
         v = self.data[key]
+        lim = {**(limits(quantity) if quantity else {}), **lim, "positive": positive or lim.get("positive", False),
+               "nonneg": nonneg or lim.get("nonneg", False)}
         if kind is float:
-            if isinstance(v, bool) or not isinstance(v, (int, float)):
-                raise self._err(key, f"must be a number, got {v!r}")
+            why = problem(v, **lim)
+            if why:
+                raise self._err(key, why)
             v = float(v)
-            if math.isnan(v):
-                raise self._err(key, "is NaN; give a number")
-            if positive and not v > 0:
-                raise self._err(key, f"must be > 0, got {v}")
-            if nonneg and v < 0:
-                raise self._err(key, f"must be >= 0, got {v}")
         elif kind is int:
             if isinstance(v, bool) or not isinstance(v, int):
                 raise self._err(key, f"must be an integer, got {v!r}")
-            if positive and v <= 0:
-                raise self._err(key, f"must be > 0, got {v}")
+            why = problem(v, **lim)
+            if why:
+                raise self._err(key, why)
         elif kind is str:
             if not isinstance(v, str):
                 raise self._err(key, f"must be a string, got {v!r}")
@@ -68,13 +70,13 @@ class _Table:
         elif kind is list:
             if not isinstance(v, list) or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v):
                 raise self._err(key, f"must be a list of numbers, got {v!r}")
-            v = [float(x) for x in v]
-            if any(math.isnan(x) for x in v):
-                raise self._err(key, "holds NaN")
             if length is not None and len(v) != length:
                 raise self._err(key, f"must have {length} numbers, got {len(v)}")
-            if positive and any(x <= 0 for x in v):
-                raise self._err(key, f"must hold numbers > 0, got {v}")
+            for x in v:
+                why = problem(x, **lim)
+                if why:
+                    raise self._err(key, f"{why} (in {v})")
+            v = [float(x) for x in v]
         return v
 
     def get_named(self, names, kind, default=..., **kw):
@@ -119,6 +121,7 @@ class Hull:
     panel_size: float = 3.4
     lid: bool = True
     lid_depth: float = 0.0            # m below the waterline
+    depth: float = math.nan           # m, moulded depth keel to deck: the tanks' tops must be below it
 
 
 @dataclass(frozen=True)
@@ -212,7 +215,8 @@ class Case:
         import capytaine
 
         mass = {k: v for k, v in asdict(self.mass).items() if k != "includes_tank_liquid"}   # not a BEM input
-        payload = {"hull": asdict(self.hull), "mass": mass, "bem": asdict(self.bem),
+        hull = {k: v for k, v in asdict(self.hull).items() if k != "depth"}     # above the waterline: not a BEM input
+        payload = {"hull": hull, "mass": mass, "bem": asdict(self.bem),
                    "rho": self.rho, "g": self.g, "depth": repr(self.water_depth),
                    "capytaine": capytaine.__version__, "bem_version": BEM_VERSION}
         if self.hull.kind == "mesh":
@@ -227,6 +231,29 @@ class Case:
     def grid_study_path(self):
         """The VOF grid study's summary (benchmarks/grid_convergence.py --summary), next to the case."""
         return self.path.with_name(self.path.stem + ".grid_study.json")
+
+
+MASS_TOLERANCE = 0.01    # |mass / (rho displacement) - 1| a case may have
+
+
+def _check_inside_hull(spec, hull, where):
+    """A tank within the hull's envelope: its length, breadth and height inside the hull's."""
+    half_l, half_b = hull.length / 2, hull.beam / 2
+    lo, hi = spec.x_range
+    if math.isfinite(half_l) and (lo < -half_l or hi > half_l):
+        raise CaseError(f"{where} x_range {list(spec.x_range)} reaches outside the hull, which runs from "
+                        f"{-half_l:g} to {half_l:g} m (x from midship); move or shorten the tank")
+    if math.isfinite(half_b) and abs(spec.y_centre) + spec.breadth / 2 > half_b:
+        raise CaseError(f"{where} breadth {spec.breadth:g} m at y_centre {spec.y_centre:g} m reaches "
+                        f"{abs(spec.y_centre) + spec.breadth / 2:g} m from the centreline, outside the hull's "
+                        f"half-beam {half_b:g} m")
+    top = spec.bottom_above_keel + spec.height
+    if math.isfinite(hull.depth) and top > hull.depth:
+        raise CaseError(f"{where} top {top:g} m above the keel (bottom_above_keel + height) is above the "
+                        f"deck ([hull] depth {hull.depth:g} m)")
+    if not math.isfinite(hull.depth) and spec.bottom_above_keel >= hull.draught:
+        raise CaseError(f"{where} bottom_above_keel {spec.bottom_above_keel:g} m is above the waterline "
+                        f"({hull.draught:g} m); give [hull] depth if the hull is that deep")
 
 
 def _default(cls, name):
@@ -260,10 +287,16 @@ def read_toml(path, what="case file"):
     path = Path(path)
     if not path.exists():
         raise CaseError(f"{path}: no such {what}")
+    if path.is_dir():
+        raise CaseError(f"{path}: is a directory; give the {what} (.toml) inside it")
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise CaseError(f"{path}: not a text file (an HDF5 database or other binary?); give the {what} (.toml)") from None
+    except OSError as e:
+        raise CaseError(f"{path}: cannot read it ({e.strerror or e})") from None
     except tomllib.TOMLDecodeError as e:
-        raise CaseError(f"{path}: not valid TOML: {e}") from None
+        raise CaseError(f"{path}: not valid TOML: {' '.join(str(e).split())}") from None
     return _Table(data, "", str(path))
 
 
@@ -279,7 +312,7 @@ def load_case(path):
     env = root.table("environment", None)
     rho = env.get("rho", float, 1025.0, positive=True)
     g = env.get("g", float, 9.81, positive=True)
-    depth = env.get("water_depth", float, math.inf, positive=True)
+    depth = env.get("water_depth", float, math.inf, quantity="water_depth")
     env.done()
 
     h = root.table("hull")
@@ -289,7 +322,8 @@ def load_case(path):
         hull = Hull(kind, h.get("length", float, positive=True), h.get("beam", float, positive=True),
                     h.get("draught", float, positive=True), h.get("displacement", float, positive=True),
                     panel_size=ps, lid=h.get("lid", bool, True),
-                    lid_depth=h.get("lid_depth", float, 0.15 * ps, nonneg=True))
+                    lid_depth=h.get("lid_depth", float, 0.15 * ps, nonneg=True),
+                    depth=h.get("depth", float, math.nan, positive=True))
         if hull.lid_depth >= min(ps, hull.draught / 2):
             raise CaseError(f"{path}: [hull] lid_depth: {hull.lid_depth} m is too deep; keep it below "
                             f"min(panel_size, draught / 2) = {min(ps, hull.draught / 2)} m")
@@ -303,8 +337,17 @@ def load_case(path):
         hull = Hull(kind, draught=h.get("draught", float, positive=True),
                     displacement=h.get("displacement", float, math.nan, positive=True),
                     mesh_file=str(mesh_file), lid=h.get("lid", bool, True),
-                    panel_size=h.get("panel_size", float, 3.4, positive=True))
+                    panel_size=h.get("panel_size", float, 3.4, positive=True),
+                    depth=h.get("depth", float, math.nan, positive=True))
     h.done()
+    if hull.depth <= hull.draught:
+        raise CaseError(f"{path}: [hull] depth ({hull.depth} m) must be greater than the draught ({hull.draught} m)")
+    # the sea floor at least one panel below the keel: Capytaine's finite-depth Green function
+    # needs the image of the hull apart from it, and a floor above the keel would clip the hull
+    if depth < hull.draught + hull.panel_size:
+        raise CaseError(f"{path}: [environment] water_depth: {depth} m leaves the keel ({hull.draught} m draught) "
+                        f"less than one panel ({hull.panel_size} m) above the sea floor; give at least "
+                        f"{hull.draught + hull.panel_size:g} m, or inf for deep water")
 
     m = root.table("mass")
     disp = hull.displacement
@@ -313,9 +356,19 @@ def load_case(path):
                 tuple(m.get("radii_of_gyration", list, positive=True, length=3)), m.get("xg", float, _default(Mass, "xg")),
                 m.get("includes_tank_liquid", bool, _default(Mass, "includes_tank_liquid")))
     m.done()
+    if math.isfinite(disp):
+        # the hull floats at its draught only if its mass displaces the hull's volume
+        ratio = mass.mass / (rho * disp)
+        if abs(ratio - 1) > MASS_TOLERANCE:
+            raise CaseError(f"{path}: [mass] mass {mass.mass:.6g} kg is {100 * (ratio - 1):+.1f} % off the hull's "
+                            f"displacement ({disp:g} m^3 x {rho:g} kg/m^3 = {rho * disp:.6g} kg); the ship would not "
+                            f"float at its {hull.draught:g} m draught. Give a mass within "
+                            f"{100 * MASS_TOLERANCE:g} % of it, or leave mass out")
+    if not mass.kg < (hull.depth if math.isfinite(hull.depth) else math.inf):
+        raise CaseError(f"{path}: [mass] KG {mass.kg} m is above the deck ([hull] depth {hull.depth} m)")
 
     b = root.table("bem")
-    bem = Bem(_frequencies(b), tuple(b.get("headings_deg", list, [90.0, 180.0])),
+    bem = Bem(_frequencies(b), tuple(b.get("headings_deg", list, [90.0, 180.0], quantity="heading_deg")),
               b.get("infinite_frequency", bool, _default(Bem, "infinite_frequency")))
     b.done()
 
@@ -337,10 +390,14 @@ def load_case(path):
         t.done()
         if abs((spec.x_range[1] - spec.x_range[0]) - spec.length) > 1e-6 * spec.length:
             raise CaseError(f"{path}: [{t.where}] x_range {spec.x_range} does not span the length {spec.length} m")
+        _check_inside_hull(spec, hull, f"{path}: [{t.where}] (tank {spec.name!r})")
+        if any(o.name == spec.name for o in tanks):
+            raise CaseError(f"{path}: [{t.where}] name {spec.name!r} is already the name of another tank; "
+                            "give each tank its own name")
         tanks.append(spec)
     tm, dt_ = root.table("tank_model", None), TankModelSettings()
     log_dec = tm.get("log_decrement", float, None, nonneg=True)
-    zeta = tm.get_named(("tank_damping_ratio", "damping_ratio"), float, None, nonneg=True)
+    zeta = tm.get_named(("tank_damping_ratio", "damping_ratio"), float, None, quantity="tank_damping_ratio")
     if log_dec is not None and zeta is not None:
         raise CaseError(f"{path}: [tank_model] give tank_damping_ratio or log_decrement, not both")
     if log_dec is not None:
@@ -348,19 +405,16 @@ def load_case(path):
 
         zeta = float(damping_ratio(log_dec))
     zeta = dt_.tank_damping_ratio if zeta is None else zeta
-    if zeta >= 1:
-        raise CaseError(f"{path}: [tank_model] tank_damping_ratio {zeta} must be < 1 (a fraction of critical)")
-    cells = tm.get("vof_cells", list, list(dt_.vof_cells), length=2, positive=True)
+    cells = tm.get("vof_cells", list, list(dt_.vof_cells), length=2, positive=True, integer=True)
     tank_model = TankModelSettings(tm.get("model", str, dt_.model, choices=TANK_MODELS),
                                    zeta, tm.get("modes", int, dt_.modes, positive=True), tuple(int(c) for c in cells))
     tm.done()
     d, dd = root.table("damping", None), Damping()
-    damping = Damping(d.get_named(("roll_damping_ratio", "roll_ratio"), float, dd.roll_damping_ratio, nonneg=True),
+    damping = Damping(d.get_named(("roll_damping_ratio", "roll_ratio"), float, dd.roll_damping_ratio,
+                                  quantity="roll_damping_ratio"),
                       d.get("roll_linear", float, dd.roll_linear, nonneg=True),
                       d.get("roll_quadratic", float, dd.roll_quadratic, nonneg=True))
     d.done()
-    if damping.roll_damping_ratio >= 1:
-        raise CaseError(f"{path}: [damping] roll_damping_ratio {damping.roll_damping_ratio} must be < 1 (a fraction of critical)")
     sm, ds = root.table("simulation", None), Simulation()
     sim = Simulation(sm.get("steps_per_period", int, ds.steps_per_period, positive=True),
                      sm.get("max_dt", float, ds.max_dt, positive=True),
@@ -373,10 +427,7 @@ def load_case(path):
     if sim.steps_per_period < 10:
         raise CaseError(f"{path}: [simulation] steps_per_period {sim.steps_per_period} is too few for a "
                         "second-order integrator to give 1 % RAOs; use 30 or more")
-    fillings = tuple(root.get("fillings", list, []))
-    for f in fillings:
-        if not 0 < f < 1:
-            raise CaseError(f"{path}: fillings: {f} is outside (0, 1); give fractions of the tank height, e.g. 0.18")
+    fillings = tuple(root.get("fillings", list, [], quantity="fill"))
     root.done()
     return Case(name, path, rho, g, depth, hull, mass, bem, irf, tuple(tanks), fillings, description,
                 tank_model, damping, sim)

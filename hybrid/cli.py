@@ -4,16 +4,15 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import numpy as np
 
-from .arguments import build_parser
+from .arguments import build_parser, omega_grid, writable
 from .case import CaseError, load_case
+from .checks import InputError
+from .failures import failure, one_line
 
 
 def _out_dir(case, out):
-    d = Path(out) if out else Path("results") / case.name
-    d.mkdir(parents=True, exist_ok=True)
-    return d
+    return writable(Path(out) if out else Path("results") / case.name)
 
 
 def cmd_bem(args):
@@ -30,6 +29,7 @@ def cmd_irf(args):
     from .radiation import build_radiation_model, save_radiation_model, summary_lines
 
     case = load_case(args.case)
+    out = _out_dir(case, args.out)           # before the work: a folder that cannot be written fails now
     db, _, _ = bem_database(case, progress=not args.quiet)
     correction = case.irf.correction if args.correction is None else (
         None if args.correction == "none" else args.correction)
@@ -37,7 +37,6 @@ def cmd_irf(args):
                                   added_mass_inf=case.irf.added_mass_inf)
     for line in summary_lines(db, model):
         print(line)
-    out = _out_dir(case, args.out)
     h5 = save_radiation_model(out / "irf.h5", db, model, figure=True)
     print(h5.with_suffix(".png"))
     print(h5)
@@ -50,7 +49,9 @@ def cmd_tank(args):
 
     spec = load_tank_case(args.tank)
     out = Path(args.out) if args.out else Path("results") / "tank" / (Path(args.tank).stem + ".h5")
-    out.parent.mkdir(parents=True, exist_ok=True)
+    writable(out.parent)
+    if args.csv:
+        writable(Path(args.csv).parent, "--csv")
     t = spec["tank"]
     print(f"tank {t.breadth:g} x {t.height:g} m, fill {t.fill_depth:g} m, {t.n0} x {t.n1} cells, "
           f"{spec['duration']:g} s")
@@ -58,7 +59,7 @@ def cmd_tank(args):
         result = run_tank(spec, out, args.csv, progress=not args.quiet)
     except TankError as e:
         print(f"error: {e}; results up to the failure are in {out}", file=sys.stderr)
-        return 3
+        return 1
     v = result["rows"]
     print(f"liquid volume drift {abs(t.liquid_volume() - t.volume0) / t.volume0:.2e}, "
           f"max |F_h| {abs(v[:, -3]).max():.4g} N/m, max |M| {abs(v[:, -1]).max():.4g} N m/m")
@@ -70,25 +71,11 @@ def cmd_tank(args):
     return 0
 
 
-def _omega_grid(text):
-    try:
-        start, stop, n = text.split(":")
-        start, stop, n = float(start), float(stop), int(n)
-    except ValueError:
-        raise CaseError(f"--omega {text!r}: give START:STOP:N in rad/s, e.g. 0.3:1.2:19") from None
-    if not (0 < start < stop) or n < 2:
-        raise CaseError(f"--omega {text!r}: need 0 < START < STOP and N >= 2")
-    return np.linspace(start, stop, n)
-
-
 def _setup(args, case):
     from .setup import Setup
 
-    try:
-        return Setup.build(case, args.fill, args.tank, tank_damping_ratio=getattr(args, "tank_damping_ratio", None),
-                           roll_damping_ratio=getattr(args, "roll_damping_ratio", None))
-    except ValueError as e:
-        raise CaseError(str(e)) from None
+    return Setup.build(case, args.fill, args.tank, tank_damping_ratio=getattr(args, "tank_damping_ratio", None),
+                       roll_damping_ratio=getattr(args, "roll_damping_ratio", None))
 
 
 def cmd_run(args):
@@ -99,7 +86,7 @@ def cmd_run(args):
     setup = _setup(args, case)
     fill_tag = "" if setup.fill is None else f"_fill{100 * setup.fill:.0f}"
     out = Path(args.out) if args.out else (_out_dir(case, None) / f"run_{setup.model}{fill_tag}_h{args.heading:.0f}_w{args.omega:.4f}.h5")
-    out.parent.mkdir(parents=True, exist_ok=True)
+    writable(out.parent)
     fill = "" if setup.fill is None else f", fill {100 * setup.fill:.0f} %"
     print(f"{case.name}: omega {args.omega:g} rad/s, heading {args.heading:g} deg, tanks {setup.model}{fill}, "
           f"dt {setup.time_step(args.omega):.4g} s")
@@ -109,16 +96,20 @@ def cmd_run(args):
     try:
         res = run_regular(setup, args.omega, amplitude=args.amplitude, heading_deg=args.heading, path=out,
                           progress=bar.update, plane=plane_for_heading(args.heading), start=args.start)
+    except (InputError, KeyboardInterrupt):
+        bar.close()
+        raise
     except Exception as e:
         bar.close()
-        print(f"error: {e}; the steps done so far are in {out}", file=sys.stderr)
-        return 3
+        kept = f"; the steps done so far are in {out}" if out.exists() else "; nothing was written"
+        print(f"error: {one_line(e)}{kept}", file=sys.stderr)
+        return 1
     bar.close()
     print("\n".join(res.summary_lines()))
     if args.plot:
         print(res.plot(out.with_suffix(".png"), f"{case.name}, omega {args.omega:g} rad/s"))
     print(out)
-    return 0
+    return 3 if res.implausible else 0
 
 
 def cmd_rao(args):
@@ -127,22 +118,21 @@ def cmd_rao(args):
     case = load_case(args.case)
     setup = _setup(args, case)
     tag = f"{args.domain}_{setup.model}" + ("" if setup.fill is None else f"_fill{100 * setup.fill:.0f}")
-    out = Path(args.out) if args.out else _out_dir(case, None) / f"rao_{tag}"
-    out.mkdir(parents=True, exist_ok=True)
-    try:
-        omegas, rao, coherence, unsettled = rao_curve(
-            setup, args.domain, _omega_grid(args.omega), out, heading_deg=args.heading, amplitude=args.amplitude,
-            tank_damping_ratio=args.tank_damping_ratio, roll_damping_ratio=args.roll_damping_ratio, start=args.start, jobs=args.jobs,
-            scheduler=args.scheduler, progress=not args.quiet, hs=args.hs, periods=args.periods)
-    except ValueError as e:
-        raise CaseError(str(e)) from None
-    if unsettled:
-        print(f"warning: not settled within max_duration at omega = {', '.join(f'{w:.3g}' for w in unsettled)} rad/s",
-              file=sys.stderr)
+    out = writable(Path(args.out) if args.out else _out_dir(case, None) / f"rao_{tag}")
+    omegas, rao, coherence, notes = rao_curve(
+        setup, args.domain, omega_grid(args.omega, setup.ship.database.omega), out, heading_deg=args.heading,
+        amplitude=args.amplitude, tank_damping_ratio=args.tank_damping_ratio,
+        roll_damping_ratio=args.roll_damping_ratio, start=args.start, jobs=args.jobs,
+        scheduler=args.scheduler, progress=not args.quiet, hs=args.hs, periods=args.periods)
+    if notes["unsettled"]:
+        print(f"warning: not settled within max_duration at omega = "
+              f"{', '.join(f'{w:.3g}' for w in notes['unsettled'])} rad/s", file=sys.stderr)
     lines, files = write_curve(out, setup, omegas, rao, coherence, args.heading, f"{args.domain} ({setup.model})",
                                f"{case.name}: {tag}")
     print("\n".join(lines + [str(f) for f in files]))
-    return 0
+    for w, why in notes["implausible"]:
+        print(f"IMPLAUSIBLE at omega = {w:.4g} rad/s: {why}", file=sys.stderr)
+    return 3 if notes["implausible"] else 0
 
 
 def cmd_tanks(args):
@@ -168,13 +158,10 @@ def cmd_compare(args):
     from .compare import compare, grid_study_line, table_lines
 
     case = load_case(args.case)
-    out = Path(args.out) if args.out else _out_dir(case, None) / ("compare_quick" if args.quick else "compare")
-    try:
-        pngs, table = compare(case, fills=args.fill, quick=args.quick, out=out, jobs=args.jobs,
-                              scheduler=args.scheduler, amplitude=args.amplitude, progress=not args.quiet,
-                              headings=tuple(args.seas or ("beam", "head")))
-    except ValueError as e:
-        raise CaseError(str(e)) from None
+    out = writable(Path(args.out) if args.out else _out_dir(case, None) / ("compare_quick" if args.quick else "compare"))
+    pngs, table = compare(case, fills=args.fill, quick=args.quick, out=out, jobs=args.jobs,
+                          scheduler=args.scheduler, amplitude=args.amplitude, progress=not args.quiet,
+                          headings=tuple(args.seas or ("beam", "head")))
     print("\n".join(table_lines(table)))
     if "beam" in (args.seas or ("beam",)):
         note = grid_study_line(case, args.quick)
@@ -193,10 +180,8 @@ def cmd_collide(args):
 
     case = load_collision_case(args.case)
     tests = [case.test(n) for n in args.test] if args.test else list(case.tests)
-    if args.duration is not None and not args.duration > 0:
-        raise CaseError(f"--duration must be > 0 s, got {args.duration}")
     bar = None if args.quiet else (lambda t: tqdm(desc=f"{t.name} vof steps", unit="step", leave=False))
-    cs = CollisionSet(case, tests, args.tank, Path(args.out) if args.out else Path("results") / case.name,
+    cs = CollisionSet(case, tests, args.tank, writable(Path(args.out) if args.out else Path("results") / case.name),
                       args.duration, bar)
     line = cs.recompute_line()
     if line:
@@ -225,16 +210,28 @@ COMMANDS = {"bem": cmd_bem, "irf": cmd_irf, "tank": cmd_tank, "run": cmd_run, "r
 
 
 def main(argv=None):
+    argv = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in argv                # taken anywhere on the line, not only before the command
+    argv = [a for a in argv if a != "--debug"]
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:                  # a bad flag (one line, code 2) or --help (0)
+        return e.code
     if not getattr(args, "command", None):
         parser.print_help()
         return 0
     try:
         return COMMANDS[args.command](args) or 0
-    except CaseError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    except KeyboardInterrupt:
+        print("interrupted: finished runs are kept; run the same command again to do the rest", file=sys.stderr)
+        return 130
+    except Exception as e:                   # noqa: BLE001 - every failure is one line unless --debug
+        if debug:
+            raise
+        code, line = failure(e)
+        print(f"error: {line}", file=sys.stderr)
+        return code
 
 
 if __name__ == "__main__":

@@ -10,8 +10,10 @@ from scipy.interpolate import CubicSpline
 
 from irf import HydroDatabase
 
+from .checks import InputError
 
-class FrequencyRangeError(ValueError):
+
+class FrequencyRangeError(InputError):
     """A frequency outside the database."""
 
 
@@ -28,8 +30,8 @@ def _check(db: HydroDatabase, omega):
 def heading_index(db: HydroDatabase, heading_deg):
     d = np.abs((db.headings_deg - heading_deg + 180.0) % 360.0 - 180.0)
     i = int(np.argmin(d))
-    if d[i] > 1e-6:
-        raise ValueError(f"heading {heading_deg} deg is not in the database (it has "
+    if not d[i] <= 1e-6:                # NaN too
+        raise InputError(f"heading {heading_deg} deg is not in the database (it has "
                          f"{', '.join(f'{h:g}' for h in db.headings_deg)} deg); add it to [bem] headings_deg")
     return i
 

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .checks import InputError
 from .plots import plot_raos
 from .rao import peaks_and_troughs
 from .results import write_csv
@@ -52,7 +53,7 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
     grid = grid or (QUICK if quick else FULL)
     fills = list(fills or case.fillings)
     if not fills:
-        raise ValueError("the case has no fillings; give --fill F")
+        raise InputError("the case has no fillings; give --fill F")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     cells = grid["cells"] or case.tank_model.vof_cells

@@ -7,6 +7,7 @@ import numpy as np
 
 from irf import DOFS
 
+from .checks import check, optional
 from .rao import peaks_and_troughs
 from .results import rao_table, write_csv
 from .setup import frequency_domain, plane_for_heading
@@ -15,16 +16,15 @@ from .sweep import MultisineSpec, RunSpec, run_sweep
 
 def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, tank_damping_ratio=None,
               roll_damping_ratio=None, start="rest", jobs=1, scheduler=None, progress=True, hs=None, periods=2):
-    """(omegas, RAO (n, 6) complex, coherence (n, 6) or None, the frequencies of runs that did not
-    settle). domain: "freq", "time" or "multisine"; runs are stored under `out` (hybrid.sweep)."""
+    """(omegas, RAO (n, 6) complex, coherence (n, 6) or None, notes): notes["unsettled"] the
+    frequencies of runs that did not settle, notes["implausible"] (omega, why) of runs beyond
+    linear theory (hybrid.rao.implausible). domain: "freq", "time" or "multisine"; runs are stored under `out` (hybrid.sweep)."""
     case = setup.case
     if domain == "freq":
-        return omegas, frequency_domain(setup, omegas, heading_deg), None, []
+        return omegas, frequency_domain(setup, omegas, heading_deg), None, {"unsettled": [], "implausible": []}
     if domain == "multisine":
-        if hs is not None and not hs > 0:
-            raise ValueError(f"--hs {hs}: the significant wave height must be positive, in m")
-        if periods < 1:
-            raise ValueError(f"--periods {periods}: give at least one period to analyse")
+        hs = optional("hs", hs)
+        periods = check("periods", periods, "count")
         # harmonics 2 pi / period apart, the period from the grid's spacing, over the grid's range
         dw = float(omegas[1] - omegas[0])
         spec = MultisineSpec.on_grid(dw, float(omegas[0]), float(omegas[-1]), setup.ship.database.omega,
@@ -37,12 +37,14 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, t
         (r,) = run_sweep(case.path, [spec], out, jobs=1, scheduler=scheduler, progress=progress,
                          desc="RAO (multisine)")
         w, rao, coherence = spec.curve(r)
-        return w, rao, coherence, []
+        return w, rao, coherence, {"unsettled": [], "implausible": []}
     specs = [RunSpec(float(w), setup.model, setup.fill, heading_deg, amplitude, tank_damping_ratio, roll_damping_ratio,
                      start=start) for w in omegas]
     res = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
                     desc="RAO (time domain)")
-    return omegas, np.array([r.rao for r in res]), None, [r.omega for r in res if not r.settled]
+    return omegas, np.array([r.rao for r in res]), None, {
+        "unsettled": [r.omega for r in res if not r.settled],
+        "implausible": [(r.omega, r.implausible) for r in res if r.implausible]}
 
 
 def write_curve(out, setup, omegas, rao, coherence, heading_deg, label, title):

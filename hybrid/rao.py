@@ -13,6 +13,8 @@ import math
 
 import numpy as np
 
+from irf import DOFS
+
 ROTATIONS = (3, 4, 5)
 
 
@@ -91,3 +93,27 @@ def cross_spectral_rao(t, eta, x, *, segment=None, overlap=0.5, window="hann"):
     coh = np.abs(s_ex) ** 2 / (s_ee[:, None] * s_xx)
     w = 2 * np.pi * f
     return w, h, coh, s_ee / (2 * np.pi)
+
+
+# what linear theory allows, with a wide margin: beyond it a run's answer is not to be believed
+IMPLAUSIBLE_FACTOR = 10.0            # times the frequency-domain amplitude, per DOF
+IMPLAUSIBLE_FLOOR = (0.05, 0.05, 0.05, math.radians(0.1), math.radians(0.1), math.radians(0.1))  # m/m, rad/m
+IMPLAUSIBLE_ROTATION = 0.5           # rad (29 deg): the deck edge of a wall-sided hull is long under
+
+
+def implausible(rao, linear_rao, rotations=None):
+    """Why a regular run's RAO (6,) cannot be believed against the linear frequency-domain RAO
+    (6,) of the same ship (None if it can): a DOF more than IMPLAUSIBLE_FACTOR times above it (and
+    above a floor), or a roll or pitch of the record beyond IMPLAUSIBLE_ROTATION. rotations: the
+    largest |roll| and |pitch| of the record, rad."""
+    why = []
+    for i in range(6):
+        limit = IMPLAUSIBLE_FACTOR * abs(linear_rao[i]) + IMPLAUSIBLE_FLOOR[i]
+        if abs(rao[i]) > limit:
+            scale, unit = (180 / math.pi, "deg/m") if i in ROTATIONS else (1.0, "m/m")
+            why.append(f"{DOFS[i]} {scale * abs(rao[i]):.3g} {unit} against {scale * abs(linear_rao[i]):.3g} in "
+                       f"the frequency domain")
+    for name, value in zip(("roll", "pitch"), rotations or ()):
+        if value > IMPLAUSIBLE_ROTATION:
+            why.append(f"{name} reached {math.degrees(value):.0f} deg (beyond {math.degrees(IMPLAUSIBLE_ROTATION):.0f})")
+    return "; ".join(why) or None

@@ -33,16 +33,17 @@ class RegularResult:
     cost: dict | None = None         # CoupledRun.timing_attrs(): CPU time, where the wall time went
     spec: dict | None = None         # the sweep's RunSpec as a dict, once the run is stored
     provenance: dict | None = None   # hybrid.provenance.Provenance.to_json(), once stored
+    implausible: str | None = None   # why the motion is beyond what linear theory allows (rao.implausible)
 
     _JSON = {"omega": "omega_rad_s", "amplitude": "amplitude_m", "heading_deg": "heading_deg",
              "settled": "settled", "change": "window_change", "duration": "duration_s",
-             "wall_time": "wall_time_s"}
+             "wall_time": "wall_time_s", "implausible": "implausible"}
 
     def to_json(self):
         return {"omega_rad_s": self.omega, "amplitude_m": self.amplitude, "heading_deg": self.heading_deg,
                 "rao_real": self.rao.real.tolist(), "rao_imag": self.rao.imag.tolist(), "settled": self.settled,
                 "window_change": self.change, "duration_s": self.duration, **(self.cost or {}),
-                "wall_time_s": self.wall_time, **_stored(self)}
+                "wall_time_s": self.wall_time, "implausible": self.implausible, **_stored(self)}
 
     @property
     def cpu_time(self):
@@ -58,6 +59,8 @@ class RegularResult:
             out.append(f"  {d:5s} {amp:10.4g} {unit:5s} phase {math.degrees(np.angle(self.rao[i])):7.1f} deg")
         out.append(f"settled: {self.settled} (window-to-window change {100 * self.change:.3f} %), "
                    f"{self.duration:.0f} s simulated in {self.wall_time:.1f} s")
+        if self.implausible:
+            out.append(f"IMPLAUSIBLE: {self.implausible}; beyond linear theory by a wide margin: not an answer")
         return out
 
     def plot(self, png, title):
@@ -90,6 +93,7 @@ class IrregularResult:
                 "wall_time_s": self.wall_time, **_stored(self)}
 
     settled = True                 # analysed over whole periods of a periodic sea: nothing to settle
+    implausible = None
     cpu_time = RegularResult.cpu_time
 
 
@@ -100,7 +104,7 @@ def _stored(rec):
 def _from_json(d):
     """The record a stored JSON dict holds; KeyError / TypeError / ValueError if it is not one."""
     cls = IrregularResult if "coherence" in d else RegularResult
-    kw = {f: d[k] for f, k in cls._JSON.items()}
+    kw = {f: d[k] for f, k in cls._JSON.items() if k in d or f != "implausible"}
     kw.update({f: np.asarray(d[k], float) for f, k in getattr(cls, "_ARRAYS", {}).items()})
     kw["rao"] = np.asarray(d["rao_real"], float) + 1j * np.asarray(d["rao_imag"], float)
     taken = set(cls._JSON.values()) | set(getattr(cls, "_ARRAYS", {}).values()) | {"rao_real", "rao_imag"}

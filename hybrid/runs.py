@@ -10,9 +10,9 @@ import math
 import numpy as np
 
 from . import frequency
-from .rao import cross_spectral_rao, window_change, window_fits
+from .rao import cross_spectral_rao, implausible, window_change, window_fits
 from .results import IrregularResult, RegularResult
-from .setup import Setup
+from .setup import Setup, linear_response
 from .simulate import CoupledRun, RunRecorder
 from .tanks import build_tanks
 from .waves import RegularWave
@@ -85,9 +85,12 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
         duration = min(duration + 2 * sim.fit_periods * T, max_duration)
     rao = x_last / amplitude
     cost = run.timing_attrs()
-    rec.flush(complete=True, settled=settled, window_change=change, rao_real=rao.real, rao_imag=rao.imag, **cost)
+    why = implausible(rao, linear_response(setup, [omega], heading_deg)[0],
+                      [float(np.max(np.abs(h["x"][:, i]))) for i in (3, 4)])
+    rec.flush(complete=True, settled=settled, window_change=change, rao_real=rao.real, rao_imag=rao.imag,
+              implausible=why or "", **cost)
     return RegularResult(omega, amplitude, heading_deg, rao, settled, change, float(h["t"][-1]), run.wall_time, h,
-                         cost)
+                         cost, implausible=why)
 
 
 def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_deg=90.0, duration=3600.0, seed=1,

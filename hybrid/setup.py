@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 from . import frequency
 from .case import Case
+from .checks import InputError, check, optional
 from .radiation import build_radiation_model
 from .ship import Ship
 from .tanks import build_tanks, ship_for_model
@@ -31,16 +32,17 @@ class Setup:
               vof_max_substep=None, db=None):
         from .bem import bem_database
 
+        tank_damping_ratio = optional("tank_damping_ratio", tank_damping_ratio)
+        roll_damping_ratio = optional("roll_damping_ratio", roll_damping_ratio)
         model = model or case.tank_model.model
         if model != "none" and not case.tanks:
             model = "none"
         if case.tanks:
             if fill is None:
                 if not case.fillings:
-                    raise ValueError("the case has tanks but no fillings: give --fill F (fraction of the tank height)")
+                    raise InputError("the case has tanks but no fillings: give --fill F (fraction of the tank height)")
                 fill = case.fillings[0]
-            if not 0 < fill < 1:
-                raise ValueError(f"fill {fill} is outside (0, 1); give a fraction of the tank height, e.g. 0.18")
+            fill = check("fill", fill)
         if db is None:
             db, _, _ = bem_database(case, progress=False)
         rad = build_radiation_model(db, correction=case.irf.correction, t_max=case.irf.t_max, dt=case.irf.dt,
@@ -68,4 +70,13 @@ def plane_for_heading(heading_deg):
 
 def frequency_domain(setup: Setup, omegas, heading_deg=90.0):
     tanks = setup.tanks() if setup.model == "linear" else []
+    return frequency.response(setup.ship, omegas, heading_deg, tanks)
+
+
+def linear_response(setup: Setup, omegas, heading_deg=90.0):
+    """The frequency-domain RAO (n, 6) that linear theory gives for this setup: its own for the
+    linear, rigid and tankless models, the linear tanks' in place of VOF sections."""
+    if setup.model != "vof":
+        return frequency_domain(setup, omegas, heading_deg)
+    tanks = build_tanks(setup.case, setup.fill, "linear", tank_damping_ratio=setup.tank_damping_ratio)
     return frequency.response(setup.ship, omegas, heading_deg, tanks)

@@ -17,6 +17,7 @@ from scipy.linalg import lu_factor, lu_solve
 
 from irf import HydroDatabase
 
+from .checks import InputError
 from .coefficients import radiation_coefficients
 from .radiation import RadiationModel, roll_natural_frequency
 
@@ -67,13 +68,17 @@ class Ship:
         w_n the undamped roll natural frequency without tanks (roll alone, on the BEM curve);
         roll_linear_damping adds a dimensional coefficient (N m s)."""
         if roll_damping_ratio < 0 or roll_linear_damping < 0 or roll_quadratic_damping < 0:
-            raise ValueError("roll damping must be >= 0")
+            raise InputError("roll damping must be >= 0")
+        if not db.hydrostatic_stiffness[3, 3] > 0:
+            gm = float(db.meta.get("gm_transverse_m", "nan"))
+            raise InputError(f"the hull has no roll stiffness (C44 = {db.hydrostatic_stiffness[3, 3]:.4g} N m, GM "
+                             f"{gm:.3g} m): it capsizes; lower [mass] KG")
         bv = np.zeros((6, 6))
         notes = {}
         if roll_damping_ratio > 0:
             wn = roll_natural_frequency(db, sway_coupled=False)
             if wn is None:
-                raise ValueError("the roll natural frequency is outside the database; cannot set the "
+                raise InputError("the roll natural frequency is outside the database; cannot set the "
                                  "roll damping ratio (give roll_linear_damping instead)")
             a44 = radiation_coefficients(db, wn)[0][0, 3, 3]
             bv[3, 3] = 2.0 * roll_damping_ratio * np.sqrt((db.inertia_matrix[3, 3] + a44) * db.hydrostatic_stiffness[3, 3])

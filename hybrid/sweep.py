@@ -15,13 +15,26 @@ from __future__ import annotations
 import json
 import logging
 import math
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 
+from .checks import check, optional
 from .provenance import for_run, recompute_line, stale_reason
 from .results import load, save
+
+
+def _check_spec(spec):
+    """A spec's numbers within their limits (hybrid.checks), before anything runs."""
+    for name in ("omega", "amplitude", "heading_deg", "fill", "tank_damping_ratio", "roll_damping_ratio", "hs"):
+        if hasattr(spec, name):
+            optional(name, getattr(spec, name))
+    for name in ("max_duration", "vof_max_substep", "period", "duration"):
+        if hasattr(spec, name):
+            optional(name, getattr(spec, name), "duration")
+    if spec.vof_cells is not None:
+        for c in spec.vof_cells:
+            check("vof_cells", c, "count")
 
 
 def _key_parts(spec, after_heading=()):
@@ -56,6 +69,8 @@ class RunSpec:
     start: str = "rest"              # or "periodic": on the frequency-domain solution (runs.run_regular)
     vof_max_substep: float | None = None   # s: the VOF sub-step held below this (None: CFL and body force alone)
 
+    __post_init__ = _check_spec
+
     @property
     def key(self):
         parts = _key_parts(self, [f"a{self.amplitude:g}"] if self.amplitude is not None else [])
@@ -89,6 +104,8 @@ class MultisineSpec:
     roll_damping_ratio: float | None = None
     vof_cells: tuple | None = None
     vof_max_substep: float | None = None
+
+    __post_init__ = _check_spec
 
     @property
     def key(self):
@@ -186,16 +203,100 @@ def done(run_dir, spec, case_path):
 
 
 class SweepError(RuntimeError):
-    """Some runs of a sweep failed; the others finished and are on disk."""
+    """Some runs of a sweep failed; the others finished and are on disk. str(): every failed run
+    and why, a line each; summary(): one line."""
+
+    def __init__(self, failed, total, run_dir):
+        self.failed, self.total, self.run_dir = failed, total, run_dir
+        lines = "\n".join(f"  {s.key}: {why}" for s, why in failed.items())
+        super().__init__(f"{len(failed)} of {total} runs failed (the other runs are in {run_dir}; "
+                         f"a rerun tries only the failed and missing ones):\n{lines}")
+
+    def summary(self):
+        spec, why = next(iter(self.failed.items()))
+        return (f"{len(self.failed)} of {self.total} runs failed, the first ({spec.key}) with {why}; the others "
+                f"are in {self.run_dir}, and a rerun tries only the failed and missing ones")
+
+
+NO_WORKER_WAIT_S = 60.0    # how long a Dask sweep waits for its first worker before it says so and stops
+
+
+def _ignore_interrupt():
+    """A pool worker leaves Ctrl-C to the client, which cancels the queue and stops the workers."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _run_caught(args):
+    """run_one in a pool worker: (index, record or None, why it failed or None)."""
+    i, call = args
+    try:
+        return i, run_one(*call), None
+    except Exception as e:             # noqa: BLE001 - reported with the others at the end
+        return i, None, f"{type(e).__name__}: {e}"
+
+
+def _on_processes(jobs, todo, call_of, collect):
+    import multiprocessing
+
+    pool = multiprocessing.Pool(jobs, initializer=_ignore_interrupt)
+    try:
+        for i, rec, why in pool.imap_unordered(_run_caught, [(i, call_of(s)) for i, s in enumerate(todo)]):
+            collect(todo[i], rec, why)
+        pool.close()
+    except BaseException:
+        # Ctrl-C (or any failure here): the queue is dropped and the runs in flight are stopped;
+        # their JSON is written last, so a stopped run leaves none and a rerun does it again
+        pool.terminate()
+        raise
+    finally:
+        pool.join()
+
+
+def _on_dask(scheduler, todo, submit, collect):
+    from dask.distributed import Client, as_completed as dask_completed
+
+    if hasattr(scheduler, "submit"):
+        client = scheduler
+    else:
+        try:
+            client = Client(scheduler, timeout=10)
+        except (OSError, TimeoutError, ValueError, TypeError) as e:
+            raise SchedulerError(f"--scheduler {scheduler}: cannot reach a Dask scheduler there ({type(e).__name__}: "
+                                 f"{e}); give its address as tcp://HOST:PORT and check that it runs") from None
+    try:
+        client.wait_for_workers(1, timeout=NO_WORKER_WAIT_S)
+    except TimeoutError:
+        raise SchedulerError(f"the Dask scheduler at {client.scheduler.address} has had no worker for "
+                             f"{NO_WORKER_WAIT_S:.0f} s; start one with `dask worker {client.scheduler.address}`") from None
+    futs = {}
+    try:
+        futs = {submit(client, s): s for s in todo}
+        for f in dask_completed(list(futs)):
+            try:
+                collect(futs[f], f.result(), None)
+            except Exception as e:     # noqa: BLE001 - any failure of one run is reported at the end
+                collect(futs[f], None, f"{type(e).__name__}: {e}")
+    except KeyboardInterrupt:
+        client.cancel(list(futs))
+        raise
+
+
+class SchedulerError(RuntimeError):
+    """The Dask scheduler cannot be reached or has no worker."""
 
 
 def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, desc="runs"):
     """All specs' records (hybrid.results) in the order given; finished ones are read back. A run that
     fails does not stop the others: they go on, and at the end one SweepError names every failed
-    run and why (its time histories so far stay in its .h5; a rerun tries it again)."""
+    run and why (its time histories so far stay in its .h5; a rerun tries it again). Ctrl-C drops
+    what is queued, stops the runs in flight and raises KeyboardInterrupt; what finished is kept.
+    Paths are made absolute here, so workers in any directory read the case and write to `out`."""
     from tqdm import tqdm
 
-    run_dir = Path(out) / "runs"
+    case_path = str(Path(case_path).resolve())
+    run_dir = Path(out).resolve() / "runs"
     run_dir.mkdir(parents=True, exist_ok=True)
     provs = {s: for_run(case_path, s) for s in specs}
     found = {s: lookup(run_dir, s, provs[s]) for s in specs}
@@ -207,35 +308,25 @@ def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, d
     failed = {}
     bar = tqdm(total=len(specs), initial=len(specs) - len(todo), desc=desc, unit="run", disable=not progress)
 
-    def collect(spec, get):
-        try:
-            results[spec] = get()
-        except Exception as e:         # noqa: BLE001 - any failure of one run is reported at the end
-            failed[spec] = f"{type(e).__name__}: {e}"
+    def collect(spec, rec, why):
+        if why is None:
+            results[spec] = rec
+        else:
+            failed[spec] = why
         bar.update(1)
     try:
         if not todo:
             pass
         elif scheduler is not None:
-            from dask.distributed import Client, as_completed as dask_completed
-
-            client = scheduler if hasattr(scheduler, "submit") else Client(scheduler)
-            futs = {client.submit(run_one, str(case_path), s, str(run_dir), provs[s], pure=False, key=f"run-{s.key}"): s
-                    for s in todo}
-            for f in dask_completed(list(futs)):
-                collect(futs[f], f.result)
+            _on_dask(scheduler, todo, lambda c, s: c.submit(run_one, case_path, s, str(run_dir), provs[s], pure=False,
+                                                            key=f"run-{s.key}"), collect)
         elif jobs <= 1:
-            for s in todo:
-                collect(s, lambda s=s: run_one(str(case_path), s, run_dir, provs[s]))
+            for i, s in enumerate(todo):
+                collect(s, *_run_caught((i, (case_path, s, run_dir, provs[s])))[1:])
         else:
-            with ProcessPoolExecutor(jobs) as pool:
-                futs = {pool.submit(run_one, str(case_path), s, str(run_dir), provs[s]): s for s in todo}
-                for f in as_completed(futs):
-                    collect(futs[f], f.result)
+            _on_processes(jobs, todo, lambda s: (case_path, s, str(run_dir), provs[s]), collect)
     finally:
         bar.close()
     if failed:
-        lines = "\n".join(f"  {s.key}: {why}" for s, why in failed.items())
-        raise SweepError(f"{len(failed)} of {len(specs)} runs failed (the other runs are in {run_dir}; "
-                         f"a rerun tries only the failed and missing ones):\n{lines}")
+        raise SweepError(failed, len(specs), run_dir)
     return [results[s] for s in specs]

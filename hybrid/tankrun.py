@@ -63,16 +63,30 @@ def _table(path, where):
     from scipy.interpolate import CubicSpline
 
     try:
-        data = np.genfromtxt(path, delimiter=",", names=True)
+        data = np.genfromtxt(path, delimiter=",", names=True, invalid_raise=True, encoding="utf-8")
     except OSError as e:
         raise CaseError(f"{where} file: cannot read {path}: {e}") from None
+    except (ValueError, UnicodeDecodeError) as e:
+        why = str(e).strip().splitlines()[-1] if str(e).strip() else type(e).__name__
+        raise CaseError(f"{where} file {path}: not a CSV table of t, sway, heave, roll ({why})") from None
     names = data.dtype.names or ()
     for col in ("t", "sway", "heave", "roll"):
         if col not in names:
             raise CaseError(f"{where} file {path}: column {col!r} missing (need t, sway, heave, roll)")
+    data = np.atleast_1d(data)
+    if data.size < 4:
+        raise CaseError(f"{where} file {path}: {data.size} row(s); a motion table needs at least 4 for its spline")
+    for col in ("t", "sway", "heave", "roll"):
+        bad = ~np.isfinite(data[col])
+        if bad.any():
+            raise CaseError(f"{where} file {path}: column {col!r} row {int(np.argmax(bad)) + 1} is not a finite "
+                            f"number (text, NaN or inf)")
     t = data["t"]
     if np.any(np.diff(t) <= 0):
         raise CaseError(f"{where} file {path}: times must increase")
+    if t[0] > 1e-12:
+        raise CaseError(f"{where} file {path}: the table starts at t = {t[0]:g} s; the run starts at 0, so the "
+                        "table must too (no motion is made up before its first row)")
     out = []
     for col in ("sway", "heave", "roll"):
         sp = CubicSpline(t, data[col])
@@ -128,11 +142,18 @@ def load_tank_case(path):
         raise CaseError(f"{path}: [run] duration {duration} s is beyond the motion table's last time {table_end} s")
     if interval > duration:
         raise CaseError(f"{path}: [run] output_interval ({interval} s) exceeds the duration ({duration} s)")
+    rows = duration / interval
+    if abs(rows - round(rows)) > 1e-6 * rows:
+        raise CaseError(f"{path}: [run] output_interval ({interval} s) does not divide the duration ({duration} s: "
+                        f"{rows:.4g} intervals); give an interval that does, e.g. {duration / math.ceil(rows):.6g} s")
     for p in probes:
         if not -breadth / 2 < p < breadth / 2:
             raise CaseError(f"{path}: [run] probe at x = {p} m is outside the tank (-{breadth / 2}, {breadth / 2})")
-    tank = Tank(breadth, height, fill, cells=(int(cells[0]), int(cells[1])), liquid=fluids["liquid"],
-                gas=fluids["gas"], moment_centre=tuple(centre), initial_motion=motion.at(0.0), walls=walls)
+    try:
+        tank = Tank(breadth, height, fill, cells=(int(cells[0]), int(cells[1])), liquid=fluids["liquid"],
+                    gas=fluids["gas"], moment_centre=tuple(centre), initial_motion=motion.at(0.0), walls=walls)
+    except ValueError as e:
+        raise CaseError(f"{path}: [tank] {e}") from None
     return {"tank": tank, "motion": motion, "start": start, "duration": duration, "interval": interval,
             "probes": probes, "snapshots": snapshots, "source": path.read_text()}
 
@@ -169,8 +190,10 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
             vds.attrs["units"] = "m^2 (per metre of tank length)"
             kds = h5.create_dataset("kinetic_energy", shape=(0,), maxshape=(None,), dtype="f8")
             kds.attrs["units"] = "J/m"
+            h5.flush()                   # a run stopped in its first step still leaves a readable file
         if writer:
             writer.writerow(columns)
+            fcsv.flush()
         dt = spec["interval"]
         for k in tqdm(range(n_out), desc="tank", unit="out", disable=not progress):
             t0 = tank.t

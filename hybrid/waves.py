@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .checks import check
 from .coefficients import excitation
 
 
@@ -30,10 +31,9 @@ class RegularWave:
     ramp_time: float          # s
 
     def __post_init__(self):
-        if not (self.amplitude > 0 and math.isfinite(self.amplitude)):
-            raise ValueError(f"wave amplitude must be a finite number > 0 m, got {self.amplitude}")
-        if not (self.omega > 0 and math.isfinite(self.omega)):
-            raise ValueError(f"wave omega must be a finite number > 0 rad/s, got {self.omega}")
+        check("wave amplitude", self.amplitude, "amplitude")
+        check("wave omega", self.omega, "omega")
+        check("wave heading_deg", self.heading_deg, "heading_deg")
 
     def bind(self, db):
         self._f = self.amplitude * excitation(db, self.omega, self.heading_deg)[0]

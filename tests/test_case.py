@@ -31,7 +31,7 @@ def _edit(tmp_path, old, new):
 @pytest.mark.parametrize("old,new,match", [
     (r"^draught = 13.0", "draught = -13.0", r"\[hull\] draught: must be > 0"),
     (r"^beam = 63.0.*$", "", r"\[hull\] beam: missing"),
-    (r"^fillings = .*$", "fillings = [0.18, 1.2]", r"fillings: 1.2 is outside \(0, 1\)"),
+    (r"^fillings = .*$", "fillings = [0.18, 1.2]", r"fillings: must be in \(0, 1\), got 1.2"),
     (r"^KG = 12.85", "KG = nan", r"\[mass\] KG: is NaN"),
     (r"^panel_size = 3.4", "panel_sise = 3.4", r"\[hull\] unknown key\(s\) panel_sise"),
     (r"^correction = \"kim\"", "correction = \"kimm\"", r"\[irf\] correction: must be one of"),

@@ -70,7 +70,7 @@ def test_run_writes_history_and_plot(coarse_fpso, tmp_path, capsys):
 @pytest.mark.parametrize("argv, message", [
     (["--omega", "0.3:0.2:5"], "START < STOP"),
     (["--omega", "abc"], "START:STOP:N"),
-    (["--fill", "1.2"], "outside (0, 1)"),
+    (["--fill", "1.2"], "--fill-fraction/--fill: must be in (0, 1), got 1.2"),
 ])
 def test_bad_input_gives_one_clear_error(coarse_fpso, argv, message, capsys):
     case, _ = coarse_fpso
@@ -136,4 +136,21 @@ def test_rao_multisine_one_run_matches_frequency_domain(coarse_fpso, tmp_path, c
     assert good.sum() >= 10
     assert np.abs(ms[good, k] - fd[good, k]).max() < 0.03 * fd[:, k].max()
     assert main(["rao", *common, "--domain", "multisine", "--hs", "-1", "--quiet"]) == 2
-    assert "--hs -1.0: the significant wave height must be positive" in capsys.readouterr().err
+    assert "argument --hs: must be > 0, got -1.0 (m)" in capsys.readouterr().err
+
+
+def test_a_run_beyond_linear_theory_is_marked_implausible(coarse_fpso, tmp_path, capsys):
+    """Issue 16: a 100 m wave at the roll resonance rolls the ship through 200+ degrees; the run
+    finishes, its record and printed table say IMPLAUSIBLE, and the exit code is 3. The same run in
+    a 1 m wave is plausible (exit 0)."""
+    case, _ = coarse_fpso
+    common = ["run", str(case.path), "--omega", "0.5", "--tank", "none", "--quiet"]
+    assert main([*common, "--amplitude", "100", "--out", str(tmp_path / "big.h5")]) == 3
+    out = capsys.readouterr().out
+    assert "IMPLAUSIBLE: roll reached" in out
+    with h5py.File(tmp_path / "big.h5") as h:
+        assert h.attrs["implausible"].startswith("roll reached")
+    assert main([*common, "--amplitude", "1", "--out", str(tmp_path / "small.h5")]) == 0
+    assert "IMPLAUSIBLE" not in capsys.readouterr().out
+    with h5py.File(tmp_path / "small.h5") as h:
+        assert h.attrs["implausible"] == ""

@@ -1,6 +1,7 @@
 """Sweeps: one file per run, resume without redoing, on processes and on a Dask LocalCluster."""
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -183,3 +184,91 @@ def test_multisine_run_in_a_sweep_gives_the_frequency_domain_rao(coarse_fpso, tm
     assert isinstance(back, IrregularResult) and raos([back]) == raos([r])
     assert np.array_equal(back.coherence, r.coherence) and back.spec == r.spec
     assert stored(out, spec).stat().st_mtime_ns == stamp
+
+
+def test_one_ctrl_c_stops_a_two_process_sweep_and_a_rerun_does_the_rest(coarse_fpso, tmp_path):
+    """Issue 16: Ctrl-C (SIGINT to the whole process group, as a terminal sends it) while
+    `hybrid rao --jobs 2` runs: the queue is dropped, the runs in flight are stopped, the command
+    exits 130 with one line; the rerun reads back what finished and runs only the rest."""
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    case, _ = coarse_fpso
+    out = tmp_path / "rao"
+    argv = [sys.executable, "-m", "hybrid.cli", "rao", str(case.path), "--domain", "time", "--tank", "linear",
+            "--fill", "0.37", "--omega", "0.3:1.1:24", "--jobs", "2", "--out", str(out), "--quiet"]
+    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    runs = out / "runs"
+    deadline = time.monotonic() + 300
+    while len(list(runs.glob("*.json"))) < 3 and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    at_signal = len(list(runs.glob("*.json")))
+    assert proc.poll() is None and at_signal >= 3, "the sweep ended before it could be interrupted"
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=60)       # a guard against a hang, not a speed limit
+    assert proc.returncode == 130
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("interrupted") and "Traceback" not in err
+    kept = {p.name: p.stat().st_mtime_ns for p in runs.glob("*.json")}
+    assert len(kept) <= at_signal + 2 < 24        # what was queued did not run
+    assert not list(runs.glob(".*.tmp"))
+    rerun = subprocess.run(argv, capture_output=True, text=True, timeout=600)
+    assert rerun.returncode == 0, rerun.stderr
+    after = {p.name: p.stat().st_mtime_ns for p in runs.glob("*.json")}
+    assert len(after) == 24 and all(after[n] == t for n, t in kept.items())
+
+
+def test_a_dask_worker_in_another_directory_writes_to_the_clients_out(coarse_fpso, tmp_path, monkeypatch):
+    """Issue 16: a worker started in another directory, a case and an --out given relative to the
+    client's directory: every run finishes and its files are in the client's --out."""
+    import shutil
+    import subprocess
+    import sys
+
+    distributed = pytest.importorskip("dask.distributed")
+    case, _ = coarse_fpso
+    client_dir, worker_dir = tmp_path / "client", tmp_path / "elsewhere"
+    (client_dir / "cases").mkdir(parents=True)
+    worker_dir.mkdir()
+    shutil.copy(case.path, client_dir / "cases" / case.path.name)
+    shutil.copy(case.bem_path, client_dir / "cases" / case.bem_path.name)
+    monkeypatch.chdir(client_dir)
+    todo = specs([0.45, 0.6])
+    with distributed.LocalCluster(n_workers=0, processes=True, dashboard_address=None) as cluster:
+        worker = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", cluster.scheduler_address,
+                                   "--nthreads", "1", "--nworkers", "1", "--no-dashboard"], cwd=worker_dir,
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            results = run_sweep(Path("cases") / case.path.name, todo, "out", scheduler=cluster.scheduler_address,
+                                progress=False)
+        finally:
+            worker.terminate()
+            worker.wait(timeout=30)
+    assert [r.spec["omega"] for r in results] == [0.45, 0.6]
+    assert len(list((client_dir / "out" / "runs").glob("*.json"))) == 2
+    assert not list(worker_dir.rglob("*.json"))
+
+
+@pytest.mark.parametrize("address, names", [("tcp://127.0.0.1", "tcp://127.0.0.1"),
+                                            ("tcp://127.0.0.1:9", "tcp://127.0.0.1:9")])
+def test_a_scheduler_that_cannot_be_reached_is_one_line(coarse_fpso, tmp_path, capsys, address, names):
+    from hybrid.cli import main
+
+    case, _ = coarse_fpso
+    code = main(["rao", str(case.path), "--domain", "time", "--tank", "linear", "--omega", "0.4:0.5:2",
+                 "--scheduler", address, "--out", str(tmp_path / "o"), "--quiet"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1 and len(err) == 1 and names in err[0] and "Traceback" not in err[0]
+
+
+def test_a_scheduler_without_workers_is_reported_not_waited_on(coarse_fpso, tmp_path, monkeypatch):
+    import hybrid.sweep as sweep
+
+    distributed = pytest.importorskip("dask.distributed")
+    case, _ = coarse_fpso
+    monkeypatch.setattr(sweep, "NO_WORKER_WAIT_S", 1.0)
+    with distributed.LocalCluster(n_workers=0, processes=True, dashboard_address=None) as cluster:
+        with pytest.raises(sweep.SchedulerError, match="has had no worker for 1 s; start one with `dask worker"):
+            run_sweep(case.path, specs([0.45]), tmp_path / "o", scheduler=cluster.scheduler_address, progress=False)

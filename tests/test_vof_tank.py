@@ -392,3 +392,16 @@ def test_a_coupling_step_of_one_sub_step_returns_the_load_at_its_end():
     one, four = fits
     assert abs(one) == pytest.approx(abs(four), rel=3e-3)
     assert abs(np.degrees(np.angle(one / four))) < 0.3
+
+
+def test_a_motion_too_violent_for_the_grid_stops_instead_of_hanging():
+    """Issue 16: a sway of 1e10 m at 1e5 rad/s (1e20 m/s^2) collapses the stable sub-step; the
+    step stops with a TankError naming the time and the cause, the tank left where it was."""
+    from vof2d import TankError
+
+    t = Tank(1.0, 0.7, 0.35, cells=(20, 14))
+    with pytest.raises(TankError, match=r"at t = 0 s the stable sub-step fell to .* too violent"):
+        t.advance(0.01, TankMotion(a_origin=(1e20, 0.0)))
+    assert t.t == 0.0 and t.steps == 0
+    t.advance(0.01, TankMotion(a_origin=(1.0, 0.0)))     # a sane motion afterwards still runs
+    assert t.t == pytest.approx(0.01)

@@ -56,6 +56,10 @@ def _single_thread_blas():
     return _blas.limit(limits=1, user_api="blas")
 
 
+MAX_CELLS = 4_000_000
+MAX_SUBSTEPS = 20_000      # sub-steps in one advance(): beyond, the flow is blowing up, not resolved
+
+
 class TankError(RuntimeError):
     """The tank solution cannot go on (NaN, CFL blow-up); the last good state is kept."""
 
@@ -77,14 +81,23 @@ class Tank:
                 raise ValueError(f"tank {name} must be a finite number > 0 m (got {val!r})")
         if fill_depth >= height:
             raise ValueError(f"fill_depth ({fill_depth} m) must be below the tank height ({height} m)")
+        if any(c != int(c) for c in cells):
+            raise ValueError(f"cells must be whole numbers (got {cells})")
         n0, n1 = (int(cells[0]), int(cells[1]))
         if n0 < 4 or n1 < 4:
             raise ValueError(f"cells must be at least 4 x 4 (got {cells})")
+        if n0 * n1 > MAX_CELLS:
+            # about 60 arrays of 8 bytes a cell, and hours a simulated second long before memory runs out
+            raise ValueError(f"cells {n0} x {n1} = {n0 * n1:,} is more than this 2D solver takes ({MAX_CELLS:,}); "
+                             "give fewer cells")
         if not 0 < cfl <= 0.5:
             raise ValueError(f"cfl must be in (0, 0.5] for the bounded VOF sweeps (got {cfl})")
         if liquid.density <= gas.density:
-            raise ValueError("the liquid must be denser than the gas")
+            raise ValueError(f"gas density ({gas.density:g} kg/m^3) must be below the liquid's "
+                             f"({liquid.density:g} kg/m^3): the liquid lies at the bottom")
         self.breadth, self.height, self.fill_depth = float(breadth), float(height), float(fill_depth)
+        # far above any sloshing speed (a few sqrt(g h)): only a blow-up gets there
+        self.speed_bound = 50.0 * math.sqrt(g * (self.breadth + self.height))
         self.n0, self.n1 = n0, n1
         self.dx, self.dy = self.breadth / n0, self.height / n1
         self.liquid, self.gas, self.g, self.cfl = liquid, gas, float(g), float(cfl)
@@ -266,6 +279,13 @@ class Tank:
             s = (self.t - start_t) / dt
             m = motion if motion_end is None else motion.mix(motion_end, s)
             h = min(self.stable_substep(m, umax), end - self.t)
+            if h < dt / MAX_SUBSTEPS or (umax is not None and umax > self.speed_bound):
+                self._restore(backup)
+                cause = (f"the speed reached {umax:.3g} m/s, beyond {self.speed_bound:.3g} m/s "
+                         f"(50 sqrt(g (breadth + height)))" if umax is not None and umax > self.speed_bound else
+                         f"the stable sub-step fell to {h:.3g} s, below 1/{MAX_SUBSTEPS} of the {dt:.3g} s step")
+                raise TankError(f"at t = {self.t:.4g} s {cause}: the motion is too violent for this grid; state "
+                                f"rolled back to t = {start_t:.4g} s. Check the motion's amplitude and frequency")
             n_left = math.ceil((end - self.t) / h - 1e-9)
             h = (end - self.t) / n_left
             mid = motion if motion_end is None else motion.mix(motion_end, s + 0.5 * h / dt)

@@ -17,6 +17,7 @@ import numpy as np
 from vof2d import AIR, Fluid, Tank, TankMotion
 from vof2d.linear import forced_modes, odd_modes, relative_velocity
 
+from ..checks import InputError
 from ..ship import ShipState
 from . import TankBase
 
@@ -40,9 +41,11 @@ class VofTank(TankBase):
         breadth, self.width, xc = geometry.plane_size(plane)
         self.J = geometry.plane_map(plane)
         self.centre = (xc, geometry.reference_height)
-        self.tank = Tank(breadth, s.height, geometry.depth, cells, liquid=Fluid(s.liquid_density, viscosity),
-                         gas=AIR, g=g, cfl=cfl, max_substep=max_substep,
-                         moment_centre=self.centre)
+        try:
+            self.tank = Tank(breadth, s.height, geometry.depth, cells, liquid=Fluid(s.liquid_density, viscosity),
+                             gas=AIR, g=g, cfl=cfl, max_substep=max_substep, moment_centre=self.centre)
+        except ValueError as e:                  # the section cannot be built from these settings
+            raise InputError(f"tank {s.name!r} VOF section (vof_cells {list(cells)}): {e}") from None
         t = self.tank
         rho = t.density()
         cell = t.dx * t.dy
