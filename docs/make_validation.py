@@ -205,7 +205,7 @@ def main():
     vof_lines = vof_section()
     tdfd_lines = td_fd_section(case)
     out = ROOT / "results" / "fpso" / ("compare" if a.full else "compare_quick")
-    pngs, table = compare(case, quick=not a.full, out=out, jobs=a.jobs)
+    pngs, table, _ = compare(case, quick=not a.full, out=out, jobs=a.jobs)
     for p in pngs:
         target = FIG / Path(p).name
         target.write_bytes(Path(p).read_bytes())

@@ -7,8 +7,7 @@ from pathlib import Path
 
 from .arguments import build_parser, omega_grid, writable
 from .case import CaseError, load_case
-from .checks import InputError
-from .failures import failure, one_line
+from .failures import failure
 
 
 def _out_dir(case, out):
@@ -96,15 +95,11 @@ def cmd_run(args):
     try:
         res = run_regular(setup, args.omega, amplitude=args.amplitude, heading_deg=args.heading, path=out,
                           progress=bar.update, plane=plane_for_heading(args.heading), start=args.start)
-    except (InputError, KeyboardInterrupt):
-        bar.close()
-        raise
     except Exception as e:
+        e.add_note(f"the steps done so far are in {out}" if out.exists() else "nothing was written")
+        raise
+    finally:
         bar.close()
-        kept = f"; the steps done so far are in {out}" if out.exists() else "; nothing was written"
-        print(f"error: {one_line(e)}{kept}", file=sys.stderr)
-        return 1
-    bar.close()
     print("\n".join(res.summary_lines()))
     if args.plot:
         print(res.plot(out.with_suffix(".png"), f"{case.name}, omega {args.omega:g} rad/s"))
@@ -159,7 +154,7 @@ def cmd_compare(args):
 
     case = load_case(args.case)
     out = writable(Path(args.out) if args.out else _out_dir(case, None) / ("compare_quick" if args.quick else "compare"))
-    pngs, table = compare(case, fills=args.fill, quick=args.quick, out=out, jobs=args.jobs,
+    pngs, table, implausible = compare(case, fills=args.fill, quick=args.quick, out=out, jobs=args.jobs,
                           scheduler=args.scheduler, amplitude=args.amplitude, progress=not args.quiet,
                           headings=tuple(args.seas or ("beam", "head")))
     print("\n".join(table_lines(table)))
@@ -168,7 +163,9 @@ def cmd_compare(args):
         if note:
             print(note)
     print("\n".join(str(p) for p in [*pngs, out / "curves.csv", out / "peaks.csv"]))
-    return 0
+    for key, why in implausible:
+        print(f"IMPLAUSIBLE run {key}: {why}", file=sys.stderr)
+    return 3 if implausible else 0
 
 
 def cmd_collide(args):

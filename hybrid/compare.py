@@ -49,7 +49,8 @@ HEADINGS = (("beam", 90.0, 3, "roll"), ("head", 180.0, 4, "pitch"))
 
 def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, amplitude=None, progress=True,
             headings=("beam", "head"), grid=None):
-    """grid: {"beam": omegas, "head": omegas, "cells": VOF cells or None} in place of QUICK / FULL."""
+    """(figure paths, peak table rows, implausible runs as (spec key, why)). grid: {"beam": omegas,
+    "head": omegas, "cells": VOF cells or None} in place of QUICK / FULL."""
     grid = grid or (QUICK if quick else FULL)
     fills = list(fills or case.fillings)
     if not fills:
@@ -96,7 +97,8 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
         settled.append(bool(r.settled))
     for k, (w, rows, *settled) in list(curves.items()):
         curves[k] = (np.asarray(w), np.asarray(rows), np.asarray(settled[0] if settled else [True] * len(w), bool))
-    return write_outputs(case, curves, fills, out, headings)
+    implausible = [(s.key, r.implausible) for s, r in zip(specs, results) if r.implausible]
+    return (*write_outputs(case, curves, fills, out, headings), implausible)
 
 
 def peak_settled(omega, settled, w_peak):

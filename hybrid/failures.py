@@ -11,7 +11,9 @@ EXIT_CODES = {0: "done", 1: "a run or a computation failed (the message says whi
 
 
 def one_line(e):
-    return " ".join(str(e).split()) or type(e).__name__
+    """The message on one line, with the notes a command added to it (where its results are)."""
+    text = "; ".join([str(e)] + list(getattr(e, "__notes__", ())))
+    return " ".join(text.split()) or type(e).__name__
 
 
 def failure(e):

@@ -265,13 +265,14 @@ def _on_dask(scheduler, todo, submit, collect):
         except (OSError, TimeoutError, ValueError, TypeError) as e:
             raise SchedulerError(f"--scheduler {scheduler}: cannot reach a Dask scheduler there ({type(e).__name__}: "
                                  f"{e}); give its address as tcp://HOST:PORT and check that it runs") from None
-    try:
-        client.wait_for_workers(1, timeout=NO_WORKER_WAIT_S)
-    except TimeoutError:
-        raise SchedulerError(f"the Dask scheduler at {client.scheduler.address} has had no worker for "
-                             f"{NO_WORKER_WAIT_S:.0f} s; start one with `dask worker {client.scheduler.address}`") from None
     futs = {}
     try:
+        try:
+            client.wait_for_workers(1, timeout=NO_WORKER_WAIT_S)
+        except TimeoutError:
+            raise SchedulerError(f"the Dask scheduler at {client.scheduler.address} has had no worker for "
+                                 f"{NO_WORKER_WAIT_S:.0f} s; start one with `dask worker {client.scheduler.address}`"
+                                 ) from None
         futs = {submit(client, s): s for s in todo}
         for f in dask_completed(list(futs)):
             try:
@@ -281,6 +282,9 @@ def _on_dask(scheduler, todo, submit, collect):
     except KeyboardInterrupt:
         client.cancel(list(futs))
         raise
+    finally:
+        if client is not scheduler:    # a client this sweep opened
+            client.close()
 
 
 class SchedulerError(RuntimeError):

@@ -181,3 +181,13 @@ def test_a_sweep_whose_runs_all_fail_ends_in_one_line(tmp_path):
     code, line = failure(SweepError(failed, 2, tmp_path))
     assert code == 1 and "\n" not in line
     assert line.startswith("2 of 2 runs failed, the first (linear_fill18_h90_w0.4000) with ValueError: something")
+
+
+def test_a_ship_that_capsizes_is_refused(coarse_fpso, tmp_path, capsys):
+    """KG 35 m on the FPSO (KM about 32 m): the BEM's hydrostatics give C44 < 0, and the run is
+    refused in one line that names KG, instead of integrating a capsize."""
+    case, _ = coarse_fpso
+    p = _edited(case.path, tmp_path, r"^KG = 12.85", "KG = 35.0", case.path.name)
+    assert main(["run", str(p), "--omega", "0.5", "--tank", "none", "--quiet", "--out", str(tmp_path / "r.h5")]) == 2
+    line = one_error_line(capsys)
+    assert "no roll stiffness" in line and "KG" in line
