@@ -101,13 +101,11 @@ def load_tank_case(path):
     breadth = tk.get("breadth", float, positive=True)
     height = tk.get("height", float, positive=True)
     fill = tk.get_named(("fill_depth_m", "fill_depth"), float, positive=True)
-    cells = tk.get("cells", list, positive=True, length=2)
+    cells = tk.get("cells", list, positive=True, length=2, integer=True)
     walls = tk.get("walls", str, "no-slip", choices=("no-slip", "slip"))
     tk.done()
     if fill >= height:
         raise CaseError(f"{path}: [tank] fill_depth_m ({fill} m) must be below height ({height} m)")
-    if any(c != int(c) or c < 4 for c in cells):
-        raise CaseError(f"{path}: [tank] cells must be two integers >= 4, got {cells}")
     fluids = {}
     for name, (rho0, nu0) in (("liquid", WATER), ("gas", AIR)):
         t = root.table(name, None)
