@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from .case import TANK_MODELS
-from .checks import QUANTITIES, InputError, problem
+from .checks import InputError, as_quantity, complaint
 from .failures import EXIT_CODES
 
 
@@ -20,19 +20,17 @@ class _Parser(argparse.ArgumentParser):
         sys.exit(2)
 
 
-def number(quantity, **extra):
+def number(quantity):
     """An argparse type: a number within the limits of hybrid.checks.QUANTITIES[quantity]."""
-    lim, unit = QUANTITIES[quantity]
-
     def parse(text):
         try:
             v = float(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-        why = problem(v, **{**lim, **extra})
+        why = complaint(v, quantity)
         if why:
-            raise argparse.ArgumentTypeError(why + (f" ({unit})" if unit else ""))
-        return int(v) if lim.get("integer") else v
+            raise argparse.ArgumentTypeError(why)
+        return as_quantity(v, quantity)
     parse.__name__ = quantity          # argparse names the type in its message
     return parse
 
@@ -148,8 +146,10 @@ def writable(d, flag="--out"):
     return d
 
 
-def omega_grid(text, db_omega):
-    """START:STOP:N (rad/s) inside the database's frequencies."""
+def omega_grid(text, db):
+    """START:STOP:N (rad/s) inside the database's frequencies (hybrid.coefficients.within_database)."""
+    from .coefficients import FrequencyRangeError, within_database
+
     try:
         start, stop, n = text.split(":")
         start, stop, n = float(start), float(stop), int(n)
@@ -157,8 +157,9 @@ def omega_grid(text, db_omega):
         raise InputError(f"--omega {text!r}: give START:STOP:N in rad/s, e.g. 0.3:1.2:19") from None
     if not (0 < start < stop < np.inf) or n < 2:
         raise InputError(f"--omega {text!r}: need 0 < START < STOP (finite) and N >= 2")
-    lo, hi = float(db_omega[0]), float(db_omega[-1])
-    if start < lo * (1 - 1e-9) or stop > hi * (1 + 1e-9):
-        raise InputError(f"--omega {text!r}: the database has {lo:.4g} to {hi:.4g} rad/s; keep START and STOP "
-                        "inside, or extend [bem] omega_ranges and rerun hybrid bem")
-    return np.linspace(start, stop, n)
+    grid = np.linspace(start, stop, n)
+    try:
+        within_database(db, grid)
+    except FrequencyRangeError as e:
+        raise InputError(f"--omega {text!r}: {e}") from None
+    return grid

@@ -59,15 +59,28 @@ def limits(quantity):
     return QUANTITIES[quantity][0]
 
 
+def complaint(v, quantity=None, **kw):
+    """What is wrong with v as this quantity (a key of QUANTITIES), with its unit, or None; kw:
+    further limits."""
+    lim, unit = QUANTITIES[quantity] if quantity else ({}, "")
+    why = problem(v, **{**lim, **kw})
+    return why and why + (f" ({unit})" if unit else "")
+
+
+def as_quantity(v, quantity=None, **kw):
+    """v as the quantity's type: int where it is whole, float otherwise."""
+    whole = (limits(quantity) if quantity else {}).get("integer") or kw.get("integer")
+    return int(v) if whole else float(v)
+
+
 def check(name, v, quantity=None, **kw):
     """v as a float (int where the quantity is whole), or InputError "name: what is wrong (unit)".
     quantity: a key of QUANTITIES (default: name itself if it is one); kw: further limits."""
     q = quantity or (name if name in QUANTITIES else None)
-    lim, unit = QUANTITIES[q] if q else ({}, "")
-    why = problem(v, **{**lim, **kw})
+    why = complaint(v, q, **kw)
     if why:
-        raise InputError(f"{name}: {why}" + (f" ({unit})" if unit else ""))
-    return int(v) if lim.get("integer") or kw.get("integer") else float(v)
+        raise InputError(f"{name}: {why}")
+    return as_quantity(v, q, **kw)
 
 
 def optional(name, v, quantity=None, **kw):

@@ -115,7 +115,7 @@ def cmd_rao(args):
     tag = f"{args.domain}_{setup.model}" + ("" if setup.fill is None else f"_fill{100 * setup.fill:.0f}")
     out = writable(Path(args.out) if args.out else _out_dir(case, None) / f"rao_{tag}")
     omegas, rao, coherence, notes = rao_curve(
-        setup, args.domain, omega_grid(args.omega, setup.ship.database.omega), out, heading_deg=args.heading,
+        setup, args.domain, omega_grid(args.omega, setup.ship.database), out, heading_deg=args.heading,
         amplitude=args.amplitude, tank_damping_ratio=args.tank_damping_ratio,
         roll_damping_ratio=args.roll_damping_ratio, start=args.start, jobs=args.jobs,
         scheduler=args.scheduler, progress=not args.quiet, hs=args.hs, periods=args.periods)

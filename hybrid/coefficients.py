@@ -17,7 +17,8 @@ class FrequencyRangeError(InputError):
     """A frequency outside the database."""
 
 
-def _check(db: HydroDatabase, omega):
+def within_database(db: HydroDatabase, omega):
+    """omega (array) inside the database's frequencies, or FrequencyRangeError saying which is not."""
     w = np.atleast_1d(np.asarray(omega, float))
     lo, hi = db.omega[0], db.omega[-1]
     bad = w[(w < lo * (1 - 1e-9)) | (w > hi * (1 + 1e-9))]
@@ -38,7 +39,7 @@ def heading_index(db: HydroDatabase, heading_deg):
 
 def radiation_coefficients(db: HydroDatabase, omega):
     """(A, B) at omega: arrays (n, 6, 6)."""
-    w = _check(db, omega)
+    w = within_database(db, omega)
     a = CubicSpline(db.omega, db.added_mass, axis=0)(w)
     b = CubicSpline(db.omega, db.radiation_damping, axis=0)(w)
     return a, b
@@ -46,6 +47,6 @@ def radiation_coefficients(db: HydroDatabase, omega):
 
 def excitation(db: HydroDatabase, omega, heading_deg):
     """Complex excitation force per metre of wave amplitude at omega, (n, 6), exp(+i w t)."""
-    w = _check(db, omega)
+    w = within_database(db, omega)
     f = db.excitation_force[:, heading_index(db, heading_deg), :]
     return CubicSpline(db.omega, f.real, axis=0)(w) + 1j * CubicSpline(db.omega, f.imag, axis=0)(w)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import math
 import os
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -104,14 +104,13 @@ def _stored(rec):
 def _from_json(d):
     """The record a stored JSON dict holds; KeyError / TypeError / ValueError if it is not one."""
     cls = IrregularResult if "coherence" in d else RegularResult
-    kw = {f: d[k] for f, k in cls._JSON.items() if k in d or f != "implausible"}
+    kw = {f: d[k] for f, k in cls._JSON.items() if k in d}      # a required one missing: TypeError below
     kw.update({f: np.asarray(d[k], float) for f, k in getattr(cls, "_ARRAYS", {}).items()})
     kw["rao"] = np.asarray(d["rao_real"], float) + 1j * np.asarray(d["rao_imag"], float)
     taken = set(cls._JSON.values()) | set(getattr(cls, "_ARRAYS", {}).values()) | {"rao_real", "rao_imag"}
     kw["spec"], kw["provenance"] = d.get("spec"), d.get("provenance")
     kw["cost"] = {k: v for k, v in d.items() if k not in taken and k not in ("spec", "provenance")} or None
-    names = {f.name for f in fields(cls)}
-    return cls(**{k: v for k, v in kw.items() if k in names})
+    return cls(**kw)
 
 
 def save(record, path):

@@ -278,14 +278,17 @@ class Tank:
         while self.t < end - 1e-12 * dt:
             s = (self.t - start_t) / dt
             m = motion if motion_end is None else motion.mix(motion_end, s)
-            h = min(self.stable_substep(m, umax), end - self.t)
-            if h < dt / MAX_SUBSTEPS or (umax is not None and umax > self.speed_bound):
+            stable = self.stable_substep(m, umax)
+            # the stable sub-step itself, not the step's remainder, says whether the flow is blowing up
+            too_fast = umax is not None and umax > self.speed_bound
+            if too_fast or stable < dt / MAX_SUBSTEPS:
                 self._restore(backup)
                 cause = (f"the speed reached {umax:.3g} m/s, beyond {self.speed_bound:.3g} m/s "
-                         f"(50 sqrt(g (breadth + height)))" if umax is not None and umax > self.speed_bound else
-                         f"the stable sub-step fell to {h:.3g} s, below 1/{MAX_SUBSTEPS} of the {dt:.3g} s step")
+                         f"(50 sqrt(g (breadth + height)))" if too_fast else
+                         f"the stable sub-step fell to {stable:.3g} s, below 1/{MAX_SUBSTEPS} of the {dt:.3g} s step")
                 raise TankError(f"at t = {self.t:.4g} s {cause}: the motion is too violent for this grid; state "
                                 f"rolled back to t = {start_t:.4g} s. Check the motion's amplitude and frequency")
+            h = min(stable, end - self.t)
             n_left = math.ceil((end - self.t) / h - 1e-9)
             h = (end - self.t) / n_left
             mid = motion if motion_end is None else motion.mix(motion_end, s + 0.5 * h / dt)
