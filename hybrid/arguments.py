@@ -82,7 +82,12 @@ def build_parser():
     u = sub.add_parser("run", help="one regular-wave run of the ship with its tanks (HDF5)")
     u.add_argument("case")
     u.add_argument("--omega", type=number("omega"), required=True, help="wave frequency, rad/s")
-    u.add_argument("--plot", action="store_true", help="PNG of the time histories")
+    u.add_argument("--plot", action="store_true", help="PNG of the time histories (and of the pressure probes')")
+    u.add_argument("--animate", action="store_true",
+                   help="VOF tanks: animation of the sections over the last 3 wave periods (MP4 with ffmpeg, else "
+                        "GIF), the pressure histories, and the free surface at the largest roll and wall pressure")
+    u.add_argument("--snapshots", type=number("count"), default=0, metavar="N",
+                   help="VOF tanks: N PNG frames of the sections over the last 3 wave periods")
     tank_options(u)
     u.set_defaults(command="run")
     a = sub.add_parser("rao", help="RAOs in the time domain (one run per frequency) or the frequency domain")

@@ -10,7 +10,7 @@ import hashlib
 import json
 import math
 import tomllib
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -78,6 +78,28 @@ class _Table:
                     raise self._err(key, f"{why} (in {v})")
             v = [float(x) for x in v]
         return v
+
+    def get_points(self, key, breadth, height):
+        """Points [[horizontal, height], ...] (m) in a tank's section, origin the centre of its bottom:
+        each inside breadth x height (walls included); () if the key is absent."""
+        self.used.add(key)
+        v = self.data.get(key, [])
+        if not isinstance(v, list) or not all(isinstance(q, list) and len(q) == 2 for q in v):
+            raise self._err(key, f"must be a list of [horizontal, height] pairs in m, e.g. [[-{breadth / 2:g}, 1.0]]; got {v!r}")
+        pts = []
+        for k, q in enumerate(v):
+            if not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in q):
+                raise self._err(key, f"point {k + 1} {q!r} is not two numbers")
+            x, z = (float(c) for c in q)
+            if not (math.isfinite(x) and math.isfinite(z)):
+                raise self._err(key, f"point {k + 1} {q!r} is not finite")
+            tol = 1e-9 * (breadth + height)
+            if abs(x) > breadth / 2 + tol or not -tol <= z <= height + tol:
+                raise self._err(key, f"point {k + 1} ({x:g}, {z:g}) m is outside the tank section, which spans "
+                                     f"-{breadth / 2:g} to {breadth / 2:g} m across and 0 to {height:g} m up from "
+                                     "the centre of its bottom")
+            pts.append((x, z))
+        return tuple(pts)
 
     def get_named(self, names, kind, default=..., **kw):
         """get() under the first of `names` (the project's name, then the older ones it replaces,
@@ -159,6 +181,10 @@ class TankSpec:
     bottom_above_keel: float           # m
     liquid_density: float = 1000.0
     y_centre: float = 0.0              # m, to port
+    # (horizontal, height) m in the VOF section, from the centre of the tank bottom: horizontal is
+    # y (to port) in the transverse section, x (forward) in the longitudinal one
+    pressure_probes: tuple = ()
+    impact_threshold_Pa: float | None = None     # None: hybrid.impacts.default_threshold
 
 
 @dataclass(frozen=True)
@@ -387,6 +413,9 @@ def load_case(path):
                         tuple(t.get("x_range", list, length=2)), t.get("bottom_above_keel", float, nonneg=True),
                         t.get("liquid_density", float, _default(TankSpec, "liquid_density"), positive=True),
                         t.get("y_centre", float, _default(TankSpec, "y_centre")))
+        probes = t.get_points("pressure_probes", spec.breadth, spec.height)
+        spec = replace(spec, pressure_probes=probes,
+                       impact_threshold_Pa=t.get("impact_threshold_Pa", float, None, positive=True))
         t.done()
         if abs((spec.x_range[1] - spec.x_range[0]) - spec.length) > 1e-6 * spec.length:
             raise CaseError(f"{path}: [{t.where}] x_range {spec.x_range} does not span the length {spec.length} m")

@@ -59,9 +59,12 @@ def cmd_tank(args):
     except TankError as e:
         print(f"error: {e}; results up to the failure are in {out}", file=sys.stderr)
         return 1
-    v = result["rows"]
+    v, cols = result["rows"], result["columns"]
     print(f"liquid volume drift {abs(t.liquid_volume() - t.volume0) / t.volume0:.2e}, "
-          f"max |F_h| {abs(v[:, -3]).max():.4g} N/m, max |M| {abs(v[:, -1]).max():.4g} N m/m")
+          f"max |F_h| {abs(v[:, cols.index('Fh_N_per_m')]).max():.4g} N/m, "
+          f"max |M| {abs(v[:, cols.index('M_Nm_per_m')]).max():.4g} N m/m")
+    for s in result["impacts"]:
+        print(s.line())
     if args.plot:
         print(plot_tank_run(out.with_suffix(".png"), result, spec["probes"]))
     if args.csv:
@@ -91,18 +94,28 @@ def cmd_run(args):
           f"dt {setup.time_step(args.omega):.4g} s")
     from tqdm import tqdm
 
+    pictures = args.animate or args.snapshots
+    if pictures and setup.model != "vof":
+        raise CaseError(f"--animate and --snapshots draw the VOF sections; add --tank vof (the tanks are {setup.model})")
     bar = tqdm(desc="steps", unit="step", disable=args.quiet)
     try:
         res = run_regular(setup, args.omega, amplitude=args.amplitude, heading_deg=args.heading, path=out,
-                          progress=bar.update, plane=plane_for_heading(args.heading), start=args.start)
+                          progress=bar.update, plane=plane_for_heading(args.heading), start=args.start,
+                          frames=max(24, args.snapshots or 0) if pictures else None)
     except Exception as e:
         e.add_note(f"the steps done so far are in {out}" if out.exists() else "nothing was written")
         raise
     finally:
         bar.close()
     print("\n".join(res.summary_lines()))
-    if args.plot:
-        print(res.plot(out.with_suffix(".png"), f"{case.name}, omega {args.omega:g} rad/s"))
+    thresholds = [spec.impact_threshold_Pa for spec in case.tanks for _ in spec.pressure_probes]
+    for s in res.impacts(thresholds if res.pressures else None):
+        print(s.line())
+    from .pictures import write_run_pictures
+
+    for p in write_run_pictures(out, res, f"{case.name}, omega {args.omega:g} rad/s", plot=args.plot,
+                                animate=args.animate, snapshots=args.snapshots):
+        print(p)
     print(out)
     return 3 if res.implausible else 0
 

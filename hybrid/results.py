@@ -34,6 +34,7 @@ class RegularResult:
     spec: dict | None = None         # the sweep's RunSpec as a dict, once the run is stored
     provenance: dict | None = None   # hybrid.provenance.Provenance.to_json(), once stored
     implausible: str | None = None   # why the motion is beyond what linear theory allows (rao.implausible)
+    frames: object = None            # hybrid.frames.Frames of the VOF sections, when asked for (not stored in JSON)
 
     _JSON = {"omega": "omega_rad_s", "amplitude": "amplitude_m", "heading_deg": "heading_deg",
              "settled": "settled", "change": "window_change", "duration": "duration_s",
@@ -69,6 +70,28 @@ class RegularResult:
 
         return plot_run(png, self.history, title)
 
+    @property
+    def pressures(self):
+        return _pressures(self.history)
+
+    def impacts(self, threshold=None):
+        return _impacts(self.history, threshold)
+
+
+def _pressures(h):
+    """{probe name: (t s, value Pa, peak Pa)} of the VOF tanks' pressure probes (names TANK_pN)."""
+    h = h or {}
+    return {n: (h["t"], h["pressure"][:, i], h["pressure_max"][:, i]) for i, n in enumerate(h.get("pressure_names", []))}
+
+
+def _impacts(h, threshold=None):
+    """hybrid.impacts.ProbeImpacts per pressure probe (threshold Pa: one, a list, or None for the default)."""
+    from .impacts import impact_statistics
+
+    h = h or {}
+    names = h.get("pressure_names", [])
+    return impact_statistics(h["t"], h["pressure"], h["pressure_max"], names, threshold) if names else []
+
 
 @dataclass
 class IrregularResult:
@@ -95,6 +118,8 @@ class IrregularResult:
     settled = True                 # analysed over whole periods of a periodic sea: nothing to settle
     implausible = None
     cpu_time = RegularResult.cpu_time
+    pressures = RegularResult.pressures
+    impacts = RegularResult.impacts
 
 
 def _stored(rec):

@@ -13,7 +13,8 @@ from . import frequency
 from .rao import cross_spectral_rao, implausible, window_change, window_fits
 from .results import IrregularResult, RegularResult
 from .setup import Setup, linear_response
-from .simulate import CoupledRun, RunRecorder
+from .frames import Frames
+from .simulate import CoupledRun, RunRecorder, pressure_names, probe_names
 from .tanks import build_tanks
 from .waves import RegularWave
 
@@ -44,11 +45,12 @@ def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, tank_
 
 
 def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None,
-                plane="transverse", max_duration=None, start="rest"):
+                plane="transverse", max_duration=None, start="rest", frames=None):
     """One regular-wave run, extended until the Fourier amplitudes have settled. plane: of the VOF
     tank sections (transverse for beam seas, longitudinal for head seas). start: "rest" (the wave
     ramped up over the case's ramp_periods) or "periodic" (ship and tanks on the linear
-    frequency-domain solution at t = 0, the wave at full height: periodic_start)."""
+    frequency-domain solution at t = 0, the wave at full height: periodic_start). frames: how many
+    pictures of the VOF sections to keep per wave period (hybrid.frames; None: none)."""
     if start not in ("rest", "periodic"):
         raise ValueError(f"start must be 'rest' or 'periodic', got {start!r}")
     sim = setup.case.simulation
@@ -62,10 +64,10 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     if start == "periodic":
         x0, loads0 = periodic_start(setup, tanks, omega, amplitude, heading_deg, dt)
         periodic = (omega, x0)
-    names = [f"{tk.name}_{k}" for tk in tanks for k in tk.probes()]
     inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
               "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill, "start": start}
-    rec = RunRecorder(path, [tk.name for tk in tanks], names, inputs)
+    rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks), inputs, pressure_names=pressure_names(tanks),
+                      frames=Frames.for_run(tanks, omega, frames) if frames else None)
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec, periodic=periodic, loads0=loads0)
     max_duration = sim.max_duration if max_duration is None else max_duration
     if start == "rest":
@@ -90,7 +92,7 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     rec.flush(complete=True, settled=settled, window_change=change, rao_real=rao.real, rao_imag=rao.imag,
               implausible=why or "", **cost)
     return RegularResult(omega, amplitude, heading_deg, rao, settled, change, float(h["t"][-1]), run.wall_time, h,
-                         cost, implausible=why)
+                         cost, implausible=why, frames=rec.frames)
 
 
 def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_deg=90.0, duration=3600.0, seed=1,
@@ -105,10 +107,10 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_de
     wave = IrregularWave(hs, tp, peak_enhancement, heading_deg, seed=seed, components=components, ramp_time=50.0,
                          spectrum=spectrum, band=band, period=period).bind(setup.ship.database)
     tanks = setup.tanks(plane)
-    names = [f"{tk.name}_{k}" for tk in tanks for k in tk.probes()]
-    rec = RunRecorder(path, [tk.name for tk in tanks], names,
+    rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks),
                       {"hs_m": hs, "tp_s": tp, "peak_enhancement": peak_enhancement, "heading_deg": heading_deg, "seed": seed, "dt_s": dt,
-                       "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill})
+                       "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill},
+                      pressure_names=pressure_names(tanks))
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
     h = run.run(duration, progress)
     start = max(0.1 * duration, 200.0)

@@ -33,14 +33,27 @@ def coupling_step(tanks, dt, s0, guess, trial_with, commit_with):
     return loads
 
 
+def probe_names(tanks):
+    """The recorded names of the tanks' free-surface probes: TANK_NAME_PROBE."""
+    return [f"{tk.name}_{k}" for tk in tanks for k in tk.probes()]
+
+
+def pressure_names(tanks):
+    """The recorded names of the tanks' pressure probes: TANK_NAME_pN."""
+    return [f"{tk.name}_{k}" for tk in tanks for k in tk.pressure_names]
+
+
 class RunRecorder:
     """Time histories in memory and, if a path is given, in an HDF5 file written as it goes: a run
     that stops part way leaves a readable file (attribute complete = False)."""
 
-    def __init__(self, path=None, tank_names=(), probe_names=(), inputs=None, flush_every=2000):
+    def __init__(self, path=None, tank_names=(), probe_names=(), inputs=None, flush_every=2000, pressure_names=(),
+                 frames=None):
         self.path = Path(path) if path else None
-        self.rows = {"t": [], "x": [], "eta": [], "tank_load": [], "probes": []}
+        self.rows = {"t": [], "x": [], "eta": [], "tank_load": [], "probes": [], "pressure": [], "pressure_max": []}
         self.tank_names, self.probe_names = list(tank_names), list(probe_names)
+        self.pressure_names = list(pressure_names)
+        self.frames = frames                 # hybrid.frames.Frames, or None
         self.flush_every = flush_every
         self._written = 0
         if self.path:
@@ -51,23 +64,29 @@ class RunRecorder:
                 h.attrs["dofs"] = ",".join(DOFS)
                 h.attrs["tanks"] = ",".join(self.tank_names)
                 h.attrs["probes"] = ",".join(self.probe_names)
+                h.attrs["pressure_probes"] = ",".join(self.pressure_names)
                 for k, v in (inputs or {}).items():
                     h.attrs[f"input_{k}"] = v
                 nt, npb = max(len(self.tank_names), 1), max(len(self.probe_names), 1)
+                npp = max(len(self.pressure_names), 1)
                 for name, shape, units in (("t", (), "s"), ("x", (6,), "m | rad (surge, sway, heave, roll, pitch, yaw)"),
                                            ("eta", (), "m, wave elevation at the origin"),
                                            ("tank_load", (nt, 6), "N | N m, excess over the frozen liquid, about the reference point"),
-                                           ("probes", (npb,), "m")):
+                                           ("probes", (npb,), "m"),
+                                           ("pressure", (npp,), "Pa, relative to the gas at the tank roof's centre"),
+                                           ("pressure_max", (npp,), "Pa, the largest sub-step value since the last row")):
                     ds = h.create_dataset(name, shape=(0,) + shape, maxshape=(None,) + shape, dtype=float,
                                           chunks=(1024,) + shape)
                     ds.attrs["units"] = units
 
-    def add(self, t, x, eta, tank_loads, probes):
+    def add(self, t, x, eta, tank_loads, probes, pressure=(), pressure_max=()):
         self.rows["t"].append(t)
         self.rows["x"].append(np.array(x))
         self.rows["eta"].append(eta)
         self.rows["tank_load"].append(np.array(tank_loads) if len(tank_loads) else np.zeros((1, 6)))
         self.rows["probes"].append(np.array(probes) if len(probes) else np.zeros(1))
+        self.rows["pressure"].append(np.array(pressure) if len(pressure) else np.zeros(1))
+        self.rows["pressure_max"].append(np.array(pressure_max) if len(pressure_max) else np.zeros(1))
         if self.path and len(self.rows["t"]) - self._written >= self.flush_every:
             self.flush()
 
@@ -84,10 +103,14 @@ class RunRecorder:
             h.attrs["complete"] = complete
             for k, v in attrs.items():
                 h.attrs[k] = v
+            if self.frames is not None:
+                self.frames.write(h)
         self._written = n
 
     def arrays(self):
-        return {k: np.asarray(v) for k, v in self.rows.items()}
+        out = {k: np.asarray(v) for k, v in self.rows.items()}
+        out["pressure_names"] = list(self.pressure_names)
+        return out
 
 
 class CoupledRun:
@@ -102,10 +125,8 @@ class CoupledRun:
         self.integrator = CumminsIntegrator(ship, dt, memory)
         self.integrator.start(x0, v0, wave.force(0.0) if wave is not None else None, periodic=periodic)
         self._loads = [np.zeros((len(self.tanks), 6))] * 2 if loads0 is None else [np.asarray(l, float) for l in loads0]
-        names = []
-        for i, tank in enumerate(self.tanks):
-            names += [f"{tank.name}_{k}" for k in tank.probes()]
-        self.recorder = recorder or RunRecorder(tank_names=[t.name for t in self.tanks], probe_names=names)
+        self.recorder = recorder or RunRecorder(tank_names=[t.name for t in self.tanks], probe_names=probe_names(self.tanks),
+                                                pressure_names=pressure_names(self.tanks))
         self._record()
         self.wall_time = 0.0
         self.cpu_time = 0.0          # this process's CPU seconds in run(): immune to a paused or shared machine
@@ -119,7 +140,12 @@ class CoupledRun:
     def _record(self):
         s = self.integrator.state
         eta = self.wave.elevation(s.t) if self.wave is not None else 0.0
-        self.recorder.add(s.t, s.x, eta, self._loads[-1], self._probe_values())
+        taken = [tank.pressures() for tank in self.tanks]
+        value = np.concatenate([v for v, _ in taken]) if taken else ()
+        peak = np.concatenate([p for _, p in taken]) if taken else ()
+        self.recorder.add(s.t, s.x, eta, self._loads[-1], self._probe_values(), value, peak)
+        if self.recorder.frames is not None:
+            self.recorder.frames.add(s.t, s.x, self.tanks, peak)
 
     def step(self):
         integ, clock, timing = self.integrator, time.perf_counter, self.timing

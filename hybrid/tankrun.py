@@ -8,7 +8,8 @@ The TOML (every key validated):
     [motion]  kind = "harmonic": dof = "sway" | "heave" | "roll", amplitude (m or rad), omega (rad/s),
               start = "inertial-rest" | "tank-rest", centre = [x, y] (roll centre, tank coordinates)
               kind = "table": file = "motion.csv" (columns t, sway, heave, roll), centre
-    [run]     duration (s), output_interval (s), probes = [x, ...] (m), snapshots (count)
+    [run]     duration (s), output_interval (s), probes = [x, ...] (m, free-surface elevation), snapshots (count),
+              pressure_probes = [[x, y], ...] (m, tank coordinates, walls included), impact_threshold_Pa
 
 Results are written as they come (HDF5 datasets grow and are flushed, the CSV is flushed line by
 line), so a run that stops early leaves everything up to that point readable.
@@ -134,6 +135,8 @@ def load_tank_case(path):
     interval = run.get("output_interval", float, positive=True)
     probes = run.get("probes", list, [])
     snapshots = run.get("snapshots", int, 8, positive=True)
+    pressure_probes = run.get_points("pressure_probes", breadth, height)
+    threshold = run.get("impact_threshold_Pa", float, None, positive=True)
     run.done()
     root.done()
     if duration > table_end + 1e-9:
@@ -149,11 +152,12 @@ def load_tank_case(path):
             raise CaseError(f"{path}: [run] probe at x = {p} m is outside the tank (-{breadth / 2}, {breadth / 2})")
     try:
         tank = Tank(breadth, height, fill, cells=(int(cells[0]), int(cells[1])), liquid=fluids["liquid"],
-                    gas=fluids["gas"], moment_centre=tuple(centre), initial_motion=motion.at(0.0), walls=walls)
+                    gas=fluids["gas"], moment_centre=tuple(centre), initial_motion=motion.at(0.0), walls=walls,
+                    pressure_probes=pressure_probes)
     except ValueError as e:
         raise CaseError(f"{path}: [tank] {e}") from None
     return {"tank": tank, "motion": motion, "start": start, "duration": duration, "interval": interval,
-            "probes": probes, "snapshots": snapshots, "source": path.read_text()}
+            "probes": probes, "snapshots": snapshots, "impact_threshold_Pa": threshold, "source": path.read_text()}
 
 
 def run_tank(spec, out_h5=None, out_csv=None, progress=True):
@@ -165,7 +169,9 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
         tank.impulsive_start(*motion.velocity(0.0), omega=motion.roll(0.0, 1))
     n_out = int(round(spec["duration"] / spec["interval"]))
     snap_every = max(1, n_out // spec["snapshots"])
-    columns = ["t_s"] + [f"eta_{i + 1}_m" for i in range(len(probes))] + ["Fh_N_per_m", "Fv_N_per_m", "M_Nm_per_m"]
+    n_p = len(tank.pressure_probes)
+    columns = (["t_s"] + [f"eta_{i + 1}_m" for i in range(len(probes))] + ["Fh_N_per_m", "Fv_N_per_m", "M_Nm_per_m"]
+               + [f"p_{i + 1}_Pa" for i in range(n_p)] + [f"p_{i + 1}_max_Pa" for i in range(n_p)])
     h5 = h5py.File(out_h5, "w") if out_h5 else None
     fcsv = open(out_csv, "w", newline="") if out_csv else None
     writer = csv.writer(fcsv) if fcsv else None
@@ -175,9 +181,12 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
             h5.attrs["input_toml"] = spec["source"]
             h5.attrs["columns"] = ",".join(columns)
             ds = h5.create_dataset("series", shape=(0, len(columns)), maxshape=(None, len(columns)), chunks=True, dtype="f8")
-            ds.attrs["units"] = "s | m (probes) | N/m, N/m, N m/m (tank axes, about the motion centre)"
+            ds.attrs["units"] = ("s | m (probes) | N/m, N/m, N m/m (tank axes, about the motion centre) | Pa "
+                                 "(pressure probes: value, then the largest sub-step value since the last row; "
+                                 "relative to the gas at the roof's centre)")
             for name, arr, unit in (("x_centres", tank.x_c, "m"), ("y_centres", tank.y_c, "m"),
-                                    ("probes", np.asarray(probes, float), "m")):
+                                    ("probes", np.asarray(probes, float), "m"),
+                                    ("pressure_probes", tank.pressure_probes, "m (x, y), tank coordinates")):
                 h5.create_dataset(name, data=arr).attrs["units"] = unit
             sds = h5.create_dataset("snapshots_c", shape=(0, tank.n0, tank.n1), maxshape=(None, tank.n0, tank.n1),
                                     chunks=(1, tank.n0, tank.n1), dtype="f8")
@@ -198,6 +207,9 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
             loads = tank.advance(dt, motion.at(t0), motion.at(t0 + dt))
             row = [tank.t] + list(tank.surface_elevation(probes)) if probes else [tank.t]
             row += [loads.force_x, loads.force_y, loads.moment]
+            if n_p:
+                value, peak = tank.take_pressures()
+                row += list(value) + list(peak)
             rows.append(row)
             if writer:
                 writer.writerow([f"{v:.9g}" for v in row])
@@ -220,8 +232,17 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
             h5.close()
         if fcsv:
             fcsv.close()
-    return {"columns": columns, "rows": np.array(rows), "snapshots": snaps, "snapshot_times": snap_t,
-            "x": tank.x_c, "y": tank.y_c, "breadth": tank.breadth, "height": tank.height}
+    rows = np.array(rows)
+    result = {"columns": columns, "rows": rows, "snapshots": snaps, "snapshot_times": snap_t,
+              "x": tank.x_c, "y": tank.y_c, "breadth": tank.breadth, "height": tank.height,
+              "pressure_probes": tank.pressure_probes, "impacts": []}
+    if n_p and len(rows):
+        from .impacts import impact_statistics
+
+        k = len(columns) - 2 * n_p
+        result["impacts"] = impact_statistics(rows[:, 0], rows[:, k:k + n_p], rows[:, k + n_p:],
+                                              [f"p_{i + 1}" for i in range(n_p)], spec.get("impact_threshold_Pa"))
+    return result
 
 
 def plot_tank_run(path, result, probes):
@@ -242,8 +263,18 @@ def plot_tank_run(path, result, probes):
     if probes:
         ax1.legend(fontsize=8)
     ax2 = fig.add_subplot(2, 2, 2)
-    ax2.plot(t, rows[:, -3], label="F_h [N/m]")
-    ax2.plot(t, rows[:, -1], label="M [N m/m]")
+    pts = result.get("pressure_probes", np.zeros((0, 2)))
+    n_p = len(pts)
+    if n_p:                                          # the pressures, rather than the loads
+        k = len(result["columns"]) - 2 * n_p
+        for i in range(n_p):
+            line, = ax2.plot(t, rows[:, k + i] / 1e3, lw=1.0, label=f"p{i + 1} at ({pts[i][0]:g}, {pts[i][1]:g}) m")
+            ax2.plot(t, rows[:, k + n_p + i] / 1e3, lw=0.6, alpha=0.5, color=line.get_color())
+        ax2.set_ylabel("pressure [kPa] (faint: sub-step peak)")
+    else:
+        cols = result["columns"]
+        ax2.plot(t, rows[:, cols.index("Fh_N_per_m")], label="F_h [N/m]")
+        ax2.plot(t, rows[:, cols.index("M_Nm_per_m")], label="M [N m/m]")
     ax2.set_xlabel("t [s]")
     ax2.grid(alpha=0.3)
     ax2.legend(fontsize=8)

@@ -47,6 +47,9 @@ def _edited(path, tmp_path, old, new, name="case.toml"):
     (r"^tank_damping_ratio = 0.05", "tank_damping_ratio = 1.5", "tank_damping_ratio"),
     (r"^beam = 63.0", "beam = inf", "beam"),
     (r"^max_duration = 1500.0", "max_duration = inf", "max_duration"),
+    (r"^pressure_probes = .*$", "pressure_probes = [[30.0, 1.0]]", "pressure_probes: point 1 (30, 1) m is outside"),
+    (r"^pressure_probes = .*$", "pressure_probes = [[1.0]]", "pressure_probes"),
+    (r"^pressure_probes = .*$", "pressure_probes = [[23.46, 1.0]]\nimpact_threshold_Pa = -5.0", "impact_threshold_Pa"),
 ])
 def test_a_case_that_cannot_be_is_refused(tmp_path, capsys, old, new, names):
     assert main(["tanks", str(_edited(FPSO, tmp_path, old, new))]) == 2
@@ -65,6 +68,8 @@ GOOD_TABLE = "t,sway,heave,roll\n0,0,0,0\n0.5,0,0,0\n1,0,0,0\n1.5,0,0,0\n"
     (r"^cells = .*$", "cells = [20.5, 14]", None, "cells"),
     (r"^output_interval = 0.01", "output_interval = 0.04", None, "output_interval"),
     (r"^fill_depth_m = 0.35", "fill_depth_m = -0.35", None, "fill_depth_m"),
+    (r"^probes = .*$", "probes = []\npressure_probes = [[0.0, 0.8]]", None, "pressure_probes: point 1 (0, 0.8) m"),
+    (r"^probes = .*$", "probes = []\npressure_probes = [[0.0, nan]]", None, "pressure_probes"),
     ("TABLE", None, "t,sway,heave,roll\n0,0,0,0\n0.5,nan,0,0\n1,0,0,0\n1.5,0,0,0\n", "'sway' row 2"),
     ("TABLE", None, "t,sway,heave,roll\n0,0,0,0\n0.5,abc,0,0\n1,0,0,0\n1.5,0,0,0\n", "'sway' row 2"),
     ("TABLE", None, "t,sway,heave,roll\n0,0,0,0\n0.5,0,0\n1,0,0,0\n1.5,0,0,0\n", "not a CSV table"),

@@ -155,3 +155,54 @@ def test_a_run_beyond_linear_theory_is_marked_implausible(coarse_fpso, tmp_path,
     assert "IMPLAUSIBLE" not in capsys.readouterr().out
     with h5py.File(tmp_path / "small.h5") as h:
         assert h.attrs["implausible"] == ""
+
+
+def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path, capsys):
+    """`hybrid run --tank vof --animate --snapshots 3` on 24 x 17 sections for 100 s at 0.58 rad/s
+    and 18 %: the HDF5 holds each tank's probe pressures (value and sub-step peak, in Pa) and the
+    frames; at t = 0, the ship at rest, the wall's foot reads the hydrostatic pressure of the
+    filling (and the gas above it) to 1e-6; the GIF has 24 frames a period over the last 3
+    periods, in time order; the pressure and extremes figures and 3 PNG frames are written; the
+    record exposes the same pressures and the frames (the Python API)."""
+    from PIL import Image
+
+    from hybrid.case import load_case
+    from hybrid.runs import run_regular
+    from hybrid.setup import Setup
+
+    case, _ = coarse_fpso
+    text = case.path.read_text().replace("vof_cells = [96, 68]", "vof_cells = [24, 17]").replace(
+        "max_duration = 1500.0", "max_duration = 100.0")
+    path = case.path.with_name("fpso_coarse_vof.toml")
+    path.write_text(text)
+    (case.path.with_name("fpso_coarse_vof.bem.h5")).write_bytes(case.path.with_suffix(".bem.h5").read_bytes())
+    out = tmp_path / "run.h5"
+    assert main(["run", str(path), "--omega", "0.58", "--fill", "0.18", "--tank", "vof", "--animate",
+                 "--snapshots", "3", "--out", str(out), "--quiet"]) == 0
+    printed = capsys.readouterr().out
+    assert "aft_p1: peak" in printed and "fore_p7: peak" in printed
+    with h5py.File(out) as h:
+        names = h.attrs["pressure_probes"].split(",")
+        assert names[:2] == ["aft_p1", "aft_p2"] and len(names) == 14
+        assert h["pressure"].attrs["units"].startswith("Pa") and h["pressure"].shape == h["pressure_max"].shape
+        p0 = h["pressure"][0]
+        assert np.all(h["pressure_max"][1:] >= h["pressure"][1:])
+        frames = h["frames/recent"]
+        assert frames["c_aft"].shape == (72, 24, 17) and np.all(np.diff(frames["t"][()]) > 0)
+        assert "largest_heel" in h["frames"] and "largest_pressure" in h["frames"]
+    depth, height = 0.18 * 32.23, 32.23
+    hydro = 1000.0 * 9.81 * depth + 1.0 * 9.81 * (height - depth)
+    assert abs(p0[0] - hydro) < 1e-6 * hydro and abs(p0[7] - hydro) < 1e-6 * hydro
+    gif = Image.open(out.with_suffix(".gif"))
+    assert gif.n_frames == 72
+    for name in ("run_pressure.png", "run_extremes.png", "run_frame_01.png", "run_frame_03.png"):
+        assert (tmp_path / name).exists(), name
+    # the API: the same run, stopped at 40 s, gives the same pressure histories and keeps its frames
+    setup = Setup.build(load_case(path), 0.18, "vof")
+    res = run_regular(setup, 0.58, frames=24, max_duration=40.0)
+    t, value, peak = res.pressures["aft_p1"]
+    assert value[0] == pytest.approx(hydro, rel=1e-6) and np.all(peak[1:] >= value[1:])
+    with h5py.File(out) as h:
+        np.testing.assert_allclose(value, h["pressure"][:len(value), 0], rtol=1e-12)
+    assert len(res.frames.recent) == 72 and res.frames.largest_pressure is not None
+    assert res.impacts()[0].name == "aft_p1"

@@ -109,6 +109,28 @@ def sway_response(breadth, depth, amplitude, omega, *, rho=1000.0, g=9.81, modes
     return {"eta_left": complex(np.sum(a)), "force": complex(force)}
 
 
+def sway_pressure(breadth, depth, amplitude, omega, x, y, *, rho=1000.0, g=9.81, modes=60):
+    """Complex amplitude Z (signal = Re(Z exp(i omega t))) of the dynamic pressure (Pa) at the points
+    (x, y) of the liquid (tank coordinates, broadcast) in the steady response to the sway
+    x_T = amplitude sin(omega t): linearised Bernoulli in the tank frame,
+
+        p = rho g (h - y) - rho x_T'' x - rho dphi/dt,
+        phi = sum R_n cos(k_n xi) cosh(k_n y) / cosh(k_n h),  R_n k_n tanh(k_n h) = a_n',
+
+    gauge zero at the mean free surface, less the hydrostatic rho g (h - y) (the modes' free-surface
+    condition g a_n + R_n' + x_n x_T'' = 0 is then the projection of p = 0 at y = h + eta)."""
+    L, h = breadth, depth
+    md = odd_modes(L, h, g=g, modes=modes)
+    xdd = 1j * amplitude * omega**2
+    a = forced_modes(md, omega, xdd, 0.0, g=g)
+    k = md.k
+    xi = np.asarray(x, float)[..., None] + 0.5 * L
+    yy = np.asarray(y, float)[..., None]
+    ch_y = (np.exp(k * (yy - h)) + np.exp(-k * (yy + h))) / (1.0 + np.exp(-2.0 * k * h))   # cosh(k y) / cosh(k h)
+    r_dot = -(omega**2) * a / (k * np.tanh(k * h))                                       # R_n'
+    return -rho * xdd * np.asarray(x, float) - rho * np.sum(r_dot * np.cos(k * xi) * ch_y, axis=-1)
+
+
 def roll_response(breadth, depth, amplitude, omega, centre_height, *, g=9.81, modes=60):
     """Steady response to the roll phi = amplitude sin(omega t) about the point (0, centre_height)
     of the tank (m above the bottom): complex amplitude Z of the free-surface elevation at the

@@ -31,6 +31,7 @@ from .loads import Loads, _extrapolate, momenta, substep_loads
 from .multigrid import PressureSolveError
 from .plic import reconstruct
 from .poisson import TANK_TOL, PressureSolver, close_divergence
+from .pressure import point_pressures
 from .momentum import transport_momentum, viscous_forces
 
 
@@ -71,11 +72,13 @@ class Tank:
     initial_surface: optional function x -> elevation (m) of the free surface above fill_depth.
     initial_motion: the TankMotion at t = 0, for the initial pressure (default: at rest).
     walls: "no-slip" (default) or "slip" (no shear stress: for checks against inviscid-wall theory).
+    pressure_probes: points (x, y) in tank coordinates, on the walls or inside, where the pressure
+    is sampled every sub-step (vof2d.pressure: how, and its gauge); take_pressures() reads them.
     """
 
     def __init__(self, breadth, height, fill_depth, cells=(100, 70), liquid=WATER, gas=AIR, *,
                  g=9.81, cfl=0.4, max_substep=None, initial_surface=None, moment_centre=(0.0, 0.0),
-                 initial_motion=None, walls="no-slip", poisson="auto"):
+                 initial_motion=None, walls="no-slip", poisson="auto", pressure_probes=()):
         for name, val in (("breadth", breadth), ("height", height), ("fill_depth", fill_depth)):
             if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
                 raise ValueError(f"tank {name} must be a finite number > 0 m (got {val!r})")
@@ -108,6 +111,7 @@ class Tank:
             raise ValueError(f"walls must be 'no-slip' or 'slip', got {walls!r}")
         self.walls = walls
         self.moment_centre = tuple(moment_centre)
+        self.pressure_probes = self._probe_points(pressure_probes)
         self.x_c = -0.5 * self.breadth + (np.arange(n0) + 0.5) * self.dx
         self.y_c = (np.arange(n1) + 0.5) * self.dy
         self.x_f = -0.5 * self.breadth + np.arange(n0 + 1) * self.dx
@@ -121,6 +125,7 @@ class Tank:
         self._al = np.zeros_like(c)
         self.p = self._hydrostatic_pressure(initial_motion or TankMotion())
         self._phi0 = (initial_motion or TankMotion()).phi
+        self._last_motion = initial_motion or TankMotion()    # of the last sub-step: the pressure's
         self.t = 0.0
         self.steps = 0
         # (time, loads) of the last two sub-steps, kept across advance() calls: a coupling step of
@@ -128,6 +133,7 @@ class Tank:
         # to the sub-step's middle: half a step late, 1.6 % of the FPSO's roll at 56 %, 0.45 rad/s)
         self._history = []
         self.volume0 = self.vof.volume()
+        self._reset_pressure_history()
         self._poisson = PressureSolver(n0, n1, poisson, tol=TANK_TOL)
         # work arrays
         self._us = np.zeros_like(self.u)
@@ -149,6 +155,16 @@ class Tank:
         self._my = np.zeros_like(self.v)
 
     # ------------------------------------------------------------ set-up
+    def _probe_points(self, points):
+        pts = np.array(points, float).reshape(-1, 2) if len(points) else np.zeros((0, 2))
+        tol = 1e-9 * (self.breadth + self.height)
+        for k, (x, y) in enumerate(pts):
+            if not (np.isfinite(x) and np.isfinite(y) and abs(x) <= 0.5 * self.breadth + tol
+                    and -tol <= y <= self.height + tol):
+                raise ValueError(f"pressure probe {k + 1} at ({x:g}, {y:g}) m is outside the tank "
+                                 f"([-{0.5 * self.breadth:g}, {0.5 * self.breadth:g}] x [0, {self.height:g}] m)")
+        return pts
+
     def _initial_fraction(self, surface, sub=256):
         """Volume fractions of the liquid below y = fill_depth + eta(x): exact in y, midpoint rule
         over `sub` sub-columns per cell in x (exact for a straight surface away from its kinks)."""
@@ -270,7 +286,7 @@ class Tank:
     def _advance(self, dt, motion, motion_end):
         end = self.t + dt
         backup = (self.vof.c.copy(), self.u.copy(), self.v.copy(), self.p.copy(), self.t, self.steps,
-                  self.vof.steps, list(self._history))
+                  self.vof.steps, list(self._history), list(self._p_history), self._p_peak.copy(), self._last_motion)
         start_t = self.t
         history = self._history      # (time, loads) of the last two sub-steps
         umax = None                  # the largest speed, from the blow-up check of the last sub-step
@@ -309,6 +325,12 @@ class Tank:
             history = (history + [substep_loads(self, mid, before, after, h)])[-2:]
             self._history = history
             before = after
+            self._last_motion = mid
+            if len(self.pressure_probes):
+                # each sub-step's, at its middle as the loads: a peak between two rows is kept
+                vals = self.pressure_at(self.pressure_probes)
+                np.maximum(self._p_peak, vals, out=self._p_peak)
+                self._p_history = (self._p_history + [(self.t - 0.5 * h, vals)])[-2:]
         return _extrapolate(history, end)
 
     def impulsive_start(self, vx, vy, omega=0.0):
@@ -326,6 +348,7 @@ class Tank:
         self._project(us, vs, ru, rv, 1.0)
         self.p = p_keep                      # the impulse is not the pressure of the flow
         self._history = []                   # the loads before the impulse do not continue
+        self._reset_pressure_history()
 
     def start_flow(self, surface, velocity, motion=None):
         """Restart the tank at t = 0 from a free surface and a flow: surface x -> elevation (m) above
@@ -347,10 +370,45 @@ class Tank:
         self._project(us, vs, ru, rv, 1.0)
         motion = motion or TankMotion()
         self._phi0 = motion.phi
+        self._last_motion = motion
         self.p = self._hydrostatic_pressure(motion)      # the first pressure solve's starting guess
 
     def _restore(self, b):
-        (self.vof.c[...], self.u, self.v, self.p, self.t, self.steps, self.vof.steps, self._history) = b
+        (self.vof.c[...], self.u, self.v, self.p, self.t, self.steps, self.vof.steps, self._history,
+         self._p_history, self._p_peak, self._last_motion) = b
+
+    # ------------------------------------------------------------ pressures
+
+    def _reset_pressure_history(self):
+        self._p_history = []                 # (time, values) of the last two sub-steps' probe pressures
+        self._p_peak = np.full(len(self.pressure_probes), -np.inf)
+
+    def pressure_at(self, points):
+        """The pressure (Pa) at points (m, 2) in tank coordinates, relative to the gas at the roof's
+        centre, in the state and under the motion of the last sub-step (vof2d.pressure)."""
+        pts = np.ascontiguousarray(np.asarray(points, float).reshape(-1, 2))
+        m = self._last_motion
+        gx, gy = m.uniform_acceleration(self.g)
+        out = np.empty(len(pts))
+        point_pressures(self.p, self.vof.c, self.x_c[0], self.y_c[0], self.dx, self.dy, self.gas.density,
+                        self.liquid.density, gx, gy, m.phi_dot, m.phi_ddot, 0.0, self.height, pts, out)
+        return out
+
+    def take_pressures(self):
+        """(value, peak) at the pressure probes (Pa): the value at the end of the last advance()
+        (extrapolated from the last two sub-steps, as the loads), and the largest value of any
+        sub-step since the last call, which this call starts again."""
+        hist = self._p_history
+        if not hist:
+            value = self.pressure_at(self.pressure_probes)
+        elif len(hist) == 1:
+            value = hist[-1][1]
+        else:
+            (t0, v0), (t1, v1) = hist
+            value = v1 + (self.t - t1) / (t1 - t0) * (v1 - v0)
+        peak = np.maximum(self._p_peak, value)
+        self._p_peak = np.full(len(self.pressure_probes), -np.inf)
+        return value, peak
 
     # ------------------------------------------------------------ outputs
 

@@ -11,6 +11,8 @@ interface as a Protocol; TankBase gives the name and the sub-step count):
           state s0 to s1 (hybrid.ship.ShipState);
   frequency_matrix(w) -> (6, 6) complex T(w) (load -T x), for the models that have one;
   probes() -> dict of named scalars to record (free-surface elevations at the walls, m);
+  pressure_names, pressures() -> (value, peak) Pa at the tank's pressure probes (VOF sections
+          only: the others have none);
   start_periodic(w, x): before the first step, put the liquid on its linear steady response to
           the ship's harmonic motion Re(x exp(i w t)) (x (6,) complex), for runs that start on
           the frequency-domain solution instead of from rest.
@@ -126,6 +128,10 @@ class TankModel(Protocol):
 class TankBase:
     """What every tank model has from its geometry."""
     substeps = 0
+    pressure_names = ()
+
+    def pressures(self):
+        return np.zeros(0), np.zeros(0)
 
     @property
     def name(self):

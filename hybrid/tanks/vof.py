@@ -43,7 +43,8 @@ class VofTank(TankBase):
         self.centre = (xc, geometry.reference_height)
         try:
             self.tank = Tank(breadth, s.height, geometry.depth, cells, liquid=Fluid(s.liquid_density, viscosity),
-                             gas=AIR, g=g, cfl=cfl, max_substep=max_substep, moment_centre=self.centre)
+                             gas=AIR, g=g, cfl=cfl, max_substep=max_substep, moment_centre=self.centre,
+                             pressure_probes=s.pressure_probes)
         except ValueError as e:                  # the section cannot be built from these settings
             raise InputError(f"tank {s.name!r} VOF section (vof_cells {list(cells)}): {e}") from None
         t = self.tank
@@ -94,6 +95,14 @@ class VofTank(TankBase):
         phi_dot = float((1j * omega * q[2]).real)
         velocity = lambda xs, ys: relative_velocity(md, t.fill_depth, a_dot, phi_dot, xs, ys)
         t.start_flow(surface, velocity, self._motion(ShipState.harmonic(omega, x)))
+
+    @property
+    def pressure_names(self):
+        return [f"p{i + 1}" for i in range(len(self.tank.pressure_probes))]
+
+    def pressures(self):
+        """(value, peak) Pa at the section's pressure probes (vof2d.Tank.take_pressures)."""
+        return self.tank.take_pressures()
 
     def probes(self):
         L = self.tank.breadth

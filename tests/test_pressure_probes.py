@@ -1,0 +1,124 @@
+"""Wall pressure probes of the VOF tank (vof2d.pressure): hydrostatics, linear sloshing theory,
+and the wall pressures' integral against the tank's reported load."""
+import math
+
+import numpy as np
+import pytest
+
+from vof2d import Tank, TankMotion
+from vof2d.linear import forced_modes, odd_modes, relative_velocity, sway_pressure
+from vof2d.pressure import wall_points
+
+G = 9.81
+RL, RG = 1000.0, 1.0
+
+
+@pytest.mark.parametrize("phi,cells", [(0.0, (40, 28)), (0.0, (41, 23)), (0.05, (40, 24)), (0.05, (41, 23))])
+def test_at_rest_the_probes_read_the_hydrostatic_pressure(phi, cells):
+    """A tank at rest, level (its surface on a cell face, or inside a cell) or heeled 0.05 rad with
+    its surface level in space: every probe, on the walls, in the corners, inside the liquid, in
+    the gas and on the roof, reads rho (G.x - G.x_surface) less the gas's at the roof's centre, to
+    1e-6 of it."""
+    b, height, h = 1.0, 0.6, 0.3
+    m = TankMotion(phi=phi)
+    gx, gy = m.uniform_acceleration(G)
+    s = -gx / gy                                      # the level surface in tank axes: y = h + s x
+    pts = np.array([[-0.5, 0.0], [-0.5, 0.1], [0.5, 0.2], [0.0, 0.0], [0.2, 0.1], [0.5, 0.0], [0.3, 0.2],
+                    [0.5, 0.6], [-0.5, 0.55], [0.1, 0.5]])
+    t = Tank(b, height, h, cells, initial_surface=lambda x: s * x, initial_motion=m, pressure_probes=pts)
+    for _ in range(20):
+        t.advance(0.01, m)
+    value, peak = t.take_pressures()
+    pot = gx * pts[:, 0] + gy * pts[:, 1]
+    pot_s, pot_roof = gy * h, gy * height              # the surface passes through (0, h)
+    rho = np.where(pts[:, 1] < h + s * pts[:, 0], RL, RG)
+    exact = rho * (pot - pot_s) - RG * (pot_roof - pot_s)
+    assert np.all(np.abs(value - exact) <= 1e-6 * np.abs(exact) + 1e-9)
+    # a probe in the gas reads the gas's own (small) hydrostatic pressure, not the liquid's
+    assert 0.0 < value[-1] < 2 * RG * G * height
+    assert np.all(peak >= value)
+
+
+def _periodic_sway(n, ratio, probes, amp=0.001, b=1.0, h=0.35, height=0.7, periods=5, per_period=24, take_every=1):
+    """Sway amp sin(w t) at ratio w1, n x 0.7 n cells, started on the linear solution; the probes'
+    (value, peak) rows and the loads at each output time. take_every k: the probes are read
+    (take_pressures) every k-th step only; the other rows hold their last sub-step's pressure
+    (pressure_at) and a NaN peak."""
+    md = odd_modes(b, h, modes=60)
+    w1 = math.sqrt(md.omega2[0])
+    w = ratio * w1
+
+    def motion(tt):
+        return TankMotion(a_origin=(-amp * w**2 * math.sin(w * tt), 0.0))
+
+    t = Tank(b, height, h, (n, round(0.7 * n)), initial_motion=motion(0.0), pressure_probes=probes)
+    a = forced_modes(md, w, 1j * amp * w**2, 0.0)
+    a0, a_dot = a.real, (1j * w * a).real
+    t.start_flow(lambda x: np.sum(a0 * np.cos(md.k * (np.asarray(x)[..., None] + b / 2)), axis=-1),
+                 lambda x, y: relative_velocity(md, h, a_dot, 0.0, x, y), motion(0.0))
+    dt = 2 * math.pi / w / per_period
+    ts, values, peaks, loads = [], [], [], []
+    for k in range(periods * per_period):
+        lo = t.advance(dt, motion(t.t), motion(t.t + dt))
+        if (k + 1) % take_every == 0:
+            v, p = t.take_pressures()
+        else:
+            v, p = t.pressure_at(probes), np.full(len(probes), np.nan)
+        ts.append(t.t)
+        values.append(v)
+        peaks.append(p)
+        loads.append((lo.force_x, lo.force_y, lo.moment))
+    return np.array(ts), np.array(values), np.array(peaks), np.array(loads), w, w1
+
+
+WALL_PROBES = np.array([[-0.5, 0.05], [-0.5, 0.2], [0.5, 0.2], [-0.5, 0.0], [0.25, 0.0]])
+
+
+def test_forced_sway_wall_pressure_against_linear_theory_and_converging():
+    """Sway 1 mm at 0.9 w1 of a 1.0 x 0.7 m tank with 0.35 m of water, started on the linear
+    solution: the first harmonic of the pressure at the walls (two heights on the left, one on
+    the right) and on the bottom, fitted beside the free first mode over 5 periods, against the
+    modal solution of linear potential theory (vof2d.linear.sway_pressure): within 3 % in
+    amplitude and phase on every grid, and closer on each finer one (measured 2.2, 0.74, 0.32 %
+    at the left wall's foot on 20, 40 and 80 cells: about first order)."""
+    errors = []
+    for n in (20, 40, 80):
+        ts, values, _, _, w, w1 = _periodic_sway(n, 0.9, WALL_PROBES)
+        basis = np.column_stack([np.ones_like(ts)] + [f(wk * ts) for wk in (w, w1) for f in (np.cos, np.sin)])
+        coef, *_ = np.linalg.lstsq(basis, values, rcond=None)
+        forced = coef[1] - 1j * coef[2]
+        ref = sway_pressure(1.0, 0.35, 0.001, w, WALL_PROBES[:, 0], WALL_PROBES[:, 1])
+        keep = np.abs(ref) > 1e-6                     # the bottom's centre line is a node
+        rel = np.abs(forced[keep] - ref[keep]) / np.abs(ref[keep])
+        assert np.all(rel < 0.03), (n, rel)
+        errors.append(rel)
+    errors = np.array(errors)
+    assert np.all(errors[1] < 0.6 * errors[0]) and np.all(errors[2] < 0.6 * errors[1]), errors
+
+
+def test_the_wall_pressures_integrate_to_the_reported_load():
+    """Forced sway 1 mm at 0.9 w1, 40 x 28 cells: the pressure at every wall face centre summed
+    over the walls (force: p n dS; moment about the tank's moment centre: r x p n dS) against the
+    load the tank reports from its momentum balance, within 1 % of the load's amplitude at every
+    output time (the walls' shear stress is the rest). The probes' peak is the largest sub-step
+    value: never below the row's value, and with rows a third of a period apart it still finds
+    the pressure's crest."""
+    pts, normals, lengths = wall_points(1.0, 0.7, 40, 28)
+    ts, values, peaks, loads, w, _ = _periodic_sway(40, 0.9, pts)
+    force = values @ (normals * lengths[:, None])
+    moment = values @ (lengths * (pts[:, 0] * normals[:, 1] - pts[:, 1] * normals[:, 0]))
+    for k, total in enumerate((force[:, 0], force[:, 1], moment)):
+        ref = loads[:, k]
+        scale = np.max(np.abs(ref - ref.mean())) if k == 0 else np.max(np.abs(ref))
+        assert np.max(np.abs(total - ref)) < 0.01 * scale, (k, np.max(np.abs(total - ref)) / scale)
+    assert np.all(peaks >= values)
+    # read every 8th step (a third of a period): the peak is the largest of all the sub-steps
+    # between, so at least every row's last sub-step value, and it finds the crest the rows miss
+    left = int(np.argmin(np.abs(pts[:, 0] + 0.5) + np.abs(pts[:, 1] - 0.05)))
+    _, v8, p8, _, _, _ = _periodic_sway(40, 0.9, pts[[left]], take_every=8)
+    read = ~np.isnan(p8[:, 0])
+    groups = v8[:, 0].reshape(-1, 8)
+    assert np.all(p8[read, 0] >= groups.max(axis=1) - 1e-9)
+    crest, rng = values[:, left].max(), np.ptp(values[:, left])
+    assert p8[read, 0].max() == pytest.approx(crest, abs=0.01 * rng)
+    assert v8[read, 0].max() < crest - 0.03 * rng
