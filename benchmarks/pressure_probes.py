@@ -1,9 +1,10 @@
 """What the pressure probes cost per VOF sub-step (vof2d.Tank(pressure_probes=...)).
 
 The FPSO's transverse section at 18 % (46.92 x 32.23 m, 5.80 m of water) on two grids, started
-on a sloshing surface and advanced 1 s of 0.1 s steps under a steady sway acceleration; the same
-run without probes, with the case's 7 probes and with a probe at every wall face centre. Printed:
-sub-steps, milliseconds per sub-step, and the probes' share; then the cost of one probe reading.
+on a sloshing surface and advanced under a steady sway acceleration. Printed per grid: the
+sub-step's time without probes (best of 3 runs of 10 s in 0.1 s steps), and the work the probes
+add to each sub-step (the reading, the running peak and the two-sample history, timed over 2,000
+repetitions) with the case's 7 probes and with one at every wall face centre, and its share.
 
     python benchmarks/pressure_probes.py
 """
@@ -20,7 +21,7 @@ B, H, FILL = 46.92, 32.23, 0.18 * 32.23
 CASE_PROBES = [[23.46, 0.0], [23.46, 3.0], [23.46, 5.8], [23.46, 11.93], [23.46, 18.05], [23.46, 32.23], [20.0, 32.23]]
 
 
-def run(cells, probes, seconds=1.0, dt=0.1):
+def run(cells, probes, seconds=10.0, dt=0.1):
     t = Tank(B, H, FILL, cells, initial_surface=lambda x: 0.5 * np.sin(np.pi * x / B), pressure_probes=probes)
     m = TankMotion(a_origin=(0.05, 0.0))
     t.advance(dt, m)                                  # compile, and the first pressure solve
@@ -32,27 +33,30 @@ def run(cells, probes, seconds=1.0, dt=0.1):
     return t.steps - steps0, time.process_time() - c0
 
 
+def probe_work(tank, reps=2000):
+    """Seconds per sub-step of what Tank._advance does for its probes after each sub-step."""
+    pts = tank.pressure_probes
+    peak, hist = np.full(len(pts), -np.inf), []
+    tank.pressure_at(pts)
+    c0 = time.process_time()
+    for k in range(reps):
+        vals = tank.pressure_at(pts)
+        np.maximum(peak, vals, out=peak)
+        hist = (hist + [(k, vals)])[-2:]
+    return (time.process_time() - c0) / reps
+
+
 def main():
-    print("| grid | probes | sub-steps | ms per sub-step | probes' share |")
-    print("|---|---:|---:|---:|---:|")
+    print("| grid | sub-steps timed | ms per sub-step, no probes | probes | us per sub-step | share |")
+    print("|---|---:|---:|---|---:|---:|")
     for cells in ((48, 34), (96, 68)):
+        n, cpu = min((run(cells, []) for _ in range(3)), key=lambda r: r[1] / r[0])
+        sub = cpu / n
         walls = wall_points(B, H, *cells)[0]
-        base = None
-        for label, probes in (("none", []), ("case (7)", CASE_PROBES), (f"walls ({len(walls)})", walls)):
-            best = min((run(cells, probes) for _ in range(3)), key=lambda r: r[1] / r[0])
-            ms = 1e3 * best[1] / best[0]
-            base = ms if base is None else base
-            share = "" if label == "none" else f"{100 * (ms - base) / base:+.1f} %"
-            print(f"| {cells[0]} x {cells[1]} | {label} | {best[0]} | {ms:.3f} | {share} |")
-    t = Tank(B, H, FILL, (96, 68), pressure_probes=CASE_PROBES)
-    pts = np.array(CASE_PROBES * 100, float)
-    t.pressure_at(pts)
-    c0 = time.perf_counter()
-    for _ in range(200):
-        t.pressure_at(pts)
-    per = (time.perf_counter() - c0) / 200
-    print(f"\none reading of {len(pts)} probes: {1e6 * per:.1f} us, {1e9 * per / len(pts):.0f} ns a probe "
-          f"(with the call's overhead: {1e6 * per / len(pts):.2f} us)")
+        for label, probes in (("the case's 7", CASE_PROBES), (f"every wall face ({len(walls)})", walls)):
+            t = Tank(B, H, FILL, cells, pressure_probes=probes)
+            w = probe_work(t)
+            print(f"| {cells[0]} x {cells[1]} | {n} | {1e3 * sub:.3f} | {label} | {1e6 * w:.1f} | {100 * w / sub:.2f} % |")
 
 
 if __name__ == "__main__":

@@ -85,6 +85,10 @@ def cmd_run(args):
     from .setup import plane_for_heading
 
     case = load_case(args.case)
+    pictures = args.animate or args.snapshots
+    model = args.tank or case.tank_model.model
+    if pictures and model != "vof":                  # before the BEM and the IRF
+        raise CaseError(f"--animate and --snapshots draw the VOF sections; add --tank vof (the tanks are {model})")
     setup = _setup(args, case)
     fill_tag = "" if setup.fill is None else f"_fill{100 * setup.fill:.0f}"
     out = Path(args.out) if args.out else (_out_dir(case, None) / f"run_{setup.model}{fill_tag}_h{args.heading:.0f}_w{args.omega:.4f}.h5")
@@ -94,9 +98,6 @@ def cmd_run(args):
           f"dt {setup.time_step(args.omega):.4g} s")
     from tqdm import tqdm
 
-    pictures = args.animate or args.snapshots
-    if pictures and setup.model != "vof":
-        raise CaseError(f"--animate and --snapshots draw the VOF sections; add --tank vof (the tanks are {setup.model})")
     bar = tqdm(desc="steps", unit="step", disable=args.quiet)
     try:
         res = run_regular(setup, args.omega, amplitude=args.amplitude, heading_deg=args.heading, path=out,

@@ -99,7 +99,8 @@ def test_a_tank_file_that_cannot_be_is_refused(tmp_path, capsys, old, new, table
         assert main(["tank", str(p), "--out", str(tmp_path / "out.h5"), "--quiet"]) == 0
 
 
-# flags: out of range, NaN, inf; each refused by argparse before the case is read
+# flags: out of range, NaN, inf; each refused by argparse before the case is read (--animate
+# without VOF tanks: as soon as the case is read, before the BEM)
 @pytest.mark.parametrize("argv, names", [
     (["run", "CASE", "--omega", "0"], "--omega"),
     (["run", "CASE", "--omega", "nan"], "--omega"),
@@ -114,6 +115,8 @@ def test_a_tank_file_that_cannot_be_is_refused(tmp_path, capsys, old, new, table
     (["rao", "CASE", "--hs", "-1"], "--hs"),
     (["rao", "CASE", "--periods", "1.5"], "--periods"),
     (["collide", "CASE", "--duration", "-1"], "--duration"),
+    (["run", "CASE", "--omega", "0.5", "--snapshots", "0"], "--snapshots"),
+    (["run", "CASE", "--omega", "0.5", "--tank", "linear", "--animate"], "--animate and --snapshots draw the VOF"),
 ])
 def test_a_flag_out_of_range_is_refused(capsys, argv, names):
     assert main([str(FPSO) if a == "CASE" else a for a in argv]) == 2
