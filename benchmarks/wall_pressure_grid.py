@@ -74,7 +74,7 @@ def main():
         print(f"| {nx} x {ny} | {46.92 / nx:.2f} | {r['settled']} | {r['roll_deg_per_m']:.3f} | {r['cpu_s']:.0f} | "
               + " | ".join(cols) + " |")
     if len(runs) == 3:
-        print("\nRichardson on the mean crest (fine, medium, coarse; kPa):")
+        print("\nRichardson on the mean crest (coarse, medium, fine -> grid-converged estimate +- GCI; kPa):")
         for p in probes:
             f, m, c = (r["probes"][p]["mean_crest_Pa"] / 1e3 for r in runs[::-1])
             est = richardson(f, m, c)
