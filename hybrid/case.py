@@ -82,6 +82,8 @@ class _Table:
     def get_points(self, key, breadth, height):
         """Points [[horizontal, height], ...] (m) in a tank's section, origin the centre of its bottom:
         each inside breadth x height (walls included); () if the key is absent."""
+        from vof2d.pressure import outside       # the tank's own rule for where a probe may be
+
         self.used.add(key)
         v = self.data.get(key, [])
         if not isinstance(v, list) or not all(isinstance(q, list) and len(q) == 2 for q in v):
@@ -93,8 +95,7 @@ class _Table:
             x, z = (float(c) for c in q)
             if not (math.isfinite(x) and math.isfinite(z)):
                 raise self._err(key, f"point {k + 1} {q!r} is not finite")
-            tol = 1e-9 * (breadth + height)
-            if abs(x) > breadth / 2 + tol or not -tol <= z <= height + tol:
+            if outside(x, z, breadth, height):
                 raise self._err(key, f"point {k + 1} ({x:g}, {z:g}) m is outside the tank section, which spans "
                                      f"-{breadth / 2:g} to {breadth / 2:g} m across and 0 to {height:g} m up from "
                                      "the centre of its bottom")

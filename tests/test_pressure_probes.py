@@ -1,12 +1,12 @@
 """Wall pressure probes of the VOF tank (vof2d.pressure): hydrostatics, linear sloshing theory,
 and the wall pressures' integral against the tank's reported load."""
-import math
 
 import numpy as np
 import pytest
 
 from vof2d import Tank, TankMotion
-from vof2d.linear import forced_modes, odd_modes, relative_velocity, sway_pressure
+from vof2d.checks import harmonic_fit, periodic_sway
+from vof2d.linear import sway_pressure
 from vof2d.pressure import wall_points
 
 G = 9.81
@@ -39,38 +39,6 @@ def test_at_rest_the_probes_read_the_hydrostatic_pressure(phi, cells):
     assert np.all(peak >= value)
 
 
-def _periodic_sway(n, ratio, probes, amp=0.001, b=1.0, h=0.35, height=0.7, periods=5, per_period=24, take_every=1):
-    """Sway amp sin(w t) at ratio w1, n x 0.7 n cells, started on the linear solution; the probes'
-    (value, peak) rows and the loads at each output time. take_every k: the probes are read
-    (take_pressures) every k-th step only; the other rows hold their last sub-step's pressure
-    (pressure_at) and a NaN peak."""
-    md = odd_modes(b, h, modes=60)
-    w1 = math.sqrt(md.omega2[0])
-    w = ratio * w1
-
-    def motion(tt):
-        return TankMotion(a_origin=(-amp * w**2 * math.sin(w * tt), 0.0))
-
-    t = Tank(b, height, h, (n, round(0.7 * n)), initial_motion=motion(0.0), pressure_probes=probes)
-    a = forced_modes(md, w, 1j * amp * w**2, 0.0)
-    a0, a_dot = a.real, (1j * w * a).real
-    t.start_flow(lambda x: np.sum(a0 * np.cos(md.k * (np.asarray(x)[..., None] + b / 2)), axis=-1),
-                 lambda x, y: relative_velocity(md, h, a_dot, 0.0, x, y), motion(0.0))
-    dt = 2 * math.pi / w / per_period
-    ts, values, peaks, loads = [], [], [], []
-    for k in range(periods * per_period):
-        lo = t.advance(dt, motion(t.t), motion(t.t + dt))
-        if (k + 1) % take_every == 0:
-            v, p = t.take_pressures()
-        else:
-            v, p = t.pressure_at(probes), np.full(len(probes), np.nan)
-        ts.append(t.t)
-        values.append(v)
-        peaks.append(p)
-        loads.append((lo.force_x, lo.force_y, lo.moment))
-    return np.array(ts), np.array(values), np.array(peaks), np.array(loads), w, w1
-
-
 WALL_PROBES = np.array([[-0.5, 0.05], [-0.5, 0.2], [0.5, 0.2], [-0.5, 0.0], [0.25, 0.0]])
 
 
@@ -83,10 +51,8 @@ def test_forced_sway_wall_pressure_against_linear_theory_and_converging():
     at the left wall's foot on 20, 40 and 80 cells: about first order)."""
     errors = []
     for n in (20, 40, 80):
-        ts, values, _, _, w, w1 = _periodic_sway(n, 0.9, WALL_PROBES)
-        basis = np.column_stack([np.ones_like(ts)] + [f(wk * ts) for wk in (w, w1) for f in (np.cos, np.sin)])
-        coef, *_ = np.linalg.lstsq(basis, values, rcond=None)
-        forced = coef[1] - 1j * coef[2]
+        ts, values, _, _, w, w1 = periodic_sway(n, 0.9, WALL_PROBES)
+        forced = harmonic_fit(ts, values, w, (w1,), constant=True)
         ref = sway_pressure(1.0, 0.35, 0.001, w, WALL_PROBES[:, 0], WALL_PROBES[:, 1])
         keep = np.abs(ref) > 1e-6                     # the bottom's centre line is a node
         rel = np.abs(forced[keep] - ref[keep]) / np.abs(ref[keep])
@@ -104,7 +70,7 @@ def test_the_wall_pressures_integrate_to_the_reported_load():
     value: never below the row's value, and with rows a third of a period apart it still finds
     the pressure's crest."""
     pts, normals, lengths = wall_points(1.0, 0.7, 40, 28)
-    ts, values, peaks, loads, w, _ = _periodic_sway(40, 0.9, pts)
+    ts, values, peaks, loads, w, _ = periodic_sway(40, 0.9, pts)
     force = values @ (normals * lengths[:, None])
     moment = values @ (lengths * (pts[:, 0] * normals[:, 1] - pts[:, 1] * normals[:, 0]))
     for k, total in enumerate((force[:, 0], force[:, 1], moment)):
@@ -115,7 +81,7 @@ def test_the_wall_pressures_integrate_to_the_reported_load():
     # read every 8th step (a third of a period): the peak is the largest of all the sub-steps
     # between, so at least every row's last sub-step value, and it finds the crest the rows miss
     left = int(np.argmin(np.abs(pts[:, 0] + 0.5) + np.abs(pts[:, 1] - 0.05)))
-    _, v8, p8, _, _, _ = _periodic_sway(40, 0.9, pts[[left]], take_every=8)
+    _, v8, p8, _, _, _ = periodic_sway(40, 0.9, pts[[left]], take_every=8)
     read = ~np.isnan(p8[:, 0])
     groups = v8[:, 0].reshape(-1, 8)
     assert np.all(p8[read, 0] >= groups.max(axis=1) - 1e-9)

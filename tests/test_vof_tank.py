@@ -322,11 +322,11 @@ def test_roll_moment_theory_static_limit():
 
 def test_a_start_on_the_linear_solution_has_no_free_sloshing():
     """Sway 2 mm at 0.6 w1, 50 x 35 cells: started on the linear solution (the modes' surface and
-    flow, vof2d.linear.forced_modes and relative_velocity, through Tank.start_flow) the wall
+    flow, vof2d.linear.start_on_linear_response, through Tank.start_flow) the wall
     elevation over the first 5 periods is the forced harmonic within 3 % of linear theory, with a
     free first mode below 5 % of it; started from rest under the same motion the free mode is as
     large as the forced one. The start keeps the volume of the still fill."""
-    from vof2d.linear import forced_modes, odd_modes, relative_velocity
+    from vof2d.linear import forced_modes, odd_modes, start_on_linear_response
 
     b, h, height, amp = 1.0, 0.35, 0.7, 0.002
     md = odd_modes(b, h, modes=60)
@@ -345,9 +345,7 @@ def test_a_start_on_the_linear_solution_has_no_free_sloshing():
     for start in ("linear", "rest"):
         t = Tank(b, height, h, cells=(50, 35))
         if start == "linear":
-            a0, a_dot = a.real, (1j * w * a).real
-            t.start_flow(lambda x: np.sum(a0 * np.cos(md.k * (np.asarray(x)[..., None] + b / 2)), axis=-1),
-                         lambda x, y: relative_velocity(md, h, a_dot, 0.0, x, y), motion(0.0))
+            start_on_linear_response(t, w, -w**2 * xs, 0.0, motion(0.0))
             assert t.liquid_volume() == pytest.approx(b * h, rel=1e-6)
         dt = period / 40
         ts, eta = [], []

@@ -1,8 +1,24 @@
 """Forced harmonic runs of a tank with their steady phasors: what the tests and the validation
-report compare with linear theory (vof2d.linear)."""
+report compare with linear theory (vof2d.linear): from rest with a ramp (forced_response), or
+started on the linear solution with pressure probes (periodic_sway)."""
+import math
+
 import numpy as np
 
+from .frame import TankMotion
+from .linear import odd_modes, start_on_linear_response
 from .tank import Tank
+
+
+def harmonic_fit(ts, y, w, free=(), constant=False):
+    """Least-squares phasor(s) Z (signal = Re(Z exp(i w t))) at w of the samples y(ts) (a column
+    each), fitted beside free oscillations at the frequencies `free` (and a constant): what the
+    start leaves of the free modes does not leak into the forced harmonic."""
+    cols = [np.ones_like(ts)] if constant else []
+    cols += [f(wk * ts) for wk in (w, *free) for f in (np.cos, np.sin)]
+    c, *_ = np.linalg.lstsq(np.column_stack(cols), y, rcond=None)
+    k = 1 if constant else 0
+    return c[k] - 1j * c[k + 1]
 
 
 def ramped_harmonic(amp, w, ramp):
@@ -40,9 +56,33 @@ def forced_response(n, ratio, motion_of, amp, b=1.0, h=0.35, height=0.7, periods
         fx.append(getattr(loads, signal))
     ts, eta, fx = map(np.array, (ts, eta, fx))
     sel = ts > ramp + 2 * period
-    basis = np.column_stack([f(wk * ts) for wk in (w, w1, w3) for f in (np.sin, np.cos)])[sel]
+    return harmonic_fit(ts[sel], eta[sel], w, (w1, w3)), harmonic_fit(ts[sel], fx[sel], w, (w1, w3)), w
 
-    def phasor(y):
-        c, *_ = np.linalg.lstsq(basis, y[sel], rcond=None)
-        return c[1] - 1j * c[0]
-    return phasor(eta), phasor(fx), w
+
+def periodic_sway(n, ratio, probes, amp=0.001, b=1.0, h=0.35, height=0.7, periods=5, per_period=24, take_every=1):
+    """Sway amp sin(w t) at ratio w1 of a b x height tank with h of water, n x (height / b) n cells,
+    started on the linear solution (vof2d.linear.start_on_linear_response), with pressure probes:
+    (ts, values, peaks, loads (F_x, F_y, M) per row, w, w1). take_every k: the probes are read
+    (take_pressures) every k-th step only; the other rows hold their last sub-step's pressure
+    (pressure_at) and a NaN peak."""
+    w1 = math.sqrt(odd_modes(b, h).omega2[0])
+    w = ratio * w1
+
+    def motion(tt):
+        return TankMotion(a_origin=(-amp * w**2 * math.sin(w * tt), 0.0))
+
+    t = Tank(b, height, h, (n, round(height / b * n)), initial_motion=motion(0.0), pressure_probes=probes)
+    start_on_linear_response(t, w, 1j * amp * w**2, 0.0, motion(0.0))
+    dt = 2 * math.pi / w / per_period
+    ts, values, peaks, loads = [], [], [], []
+    for k in range(periods * per_period):
+        lo = t.advance(dt, motion(t.t), motion(t.t + dt))
+        if (k + 1) % take_every == 0:
+            v, p = t.take_pressures()
+        else:
+            v, p = t.pressure_at(probes), np.full(len(probes), np.nan)
+        ts.append(t.t)
+        values.append(v)
+        peaks.append(p)
+        loads.append((lo.force_x, lo.force_y, lo.moment))
+    return np.array(ts), np.array(values), np.array(peaks), np.array(loads), w, w1

@@ -59,6 +59,29 @@ def forced_modes(md: OddModes, omega, x_ddot, phi, *, g=9.81, damping_ratio=0.0)
     return forcing / (wn2 - omega**2 + 2j * damping_ratio * np.sqrt(wn2) * omega)
 
 
+def _cosh_ratio(k, y, h):
+    """cosh(k y) / cosh(k h), written with non-positive exponents only (k h is large for high modes)."""
+    return (np.exp(k * (y - h)) + np.exp(-k * (y + h))) / (1.0 + np.exp(-2.0 * k * h))
+
+
+def start_on_linear_response(tank, omega, x_ddot, phi, motion, *, centre_height=0.0, g=9.81, damping_ratio=0.0,
+                             modes=60):
+    """Start a vof2d.Tank, before its first advance(), at t = 0 on the steady linear response to the
+    harmonic motion of its point (0, centre_height): x_ddot the horizontal acceleration of that
+    point and phi the heel about it (complex amplitudes, exp(+i w t)), the modes damped by
+    damping_ratio; motion: the tank's TankMotion at t = 0. The odd modes' surface and flow
+    (forced_modes, relative_velocity) go in through tank.start_flow. Returns the modes' a_n."""
+    md = odd_modes(tank.breadth, tank.fill_depth, centre_height, g=g, modes=modes)
+    a = forced_modes(md, omega, x_ddot, phi, g=g, damping_ratio=damping_ratio)
+    a0, a_dot = a.real, (1j * omega * a).real
+    xi = lambda xs: np.asarray(xs, float)[..., None] + 0.5 * tank.breadth
+    surface = lambda xs: np.sum(a0 * np.cos(md.k * xi(xs)), axis=-1)
+    phi_dot = float((1j * omega * phi).real)
+    velocity = lambda xs, ys: relative_velocity(md, tank.fill_depth, a_dot, phi_dot, xs, ys)
+    tank.start_flow(surface, velocity, motion)
+    return a
+
+
 def relative_velocity(md: OddModes, depth, a_dot, phi_dot, x, y):
     """The liquid's velocity (u, v) relative to the tank at the points (x, y) (tank coordinates,
     broadcast) of the linear solution whose modes move at a_n' while the tank turns at phi_dot about
@@ -75,7 +98,7 @@ def relative_velocity(md: OddModes, depth, a_dot, phi_dot, x, y):
     sn, cs = np.sin(k * xi), np.cos(k * xi)
     # ratios of hyperbolic functions with non-positive exponents only
     e2h = np.exp(-2.0 * k * h)
-    ch_y = (np.exp(k * (yy - h)) + np.exp(-k * (yy + h))) / (1.0 + e2h)          # cosh(k y) / cosh(k h)
+    ch_y = _cosh_ratio(k, yy, h)                                                  # cosh(k y) / cosh(k h)
     sh_y = (np.exp(k * (yy - h)) - np.exp(-k * (yy + h))) / (1.0 + e2h)          # sinh(k y) / cosh(k h)
     r = np.asarray(a_dot, float) / np.tanh(k * h)                                 # R_n k_n
     u = -np.sum(r * sn * ch_y, axis=-1)
@@ -126,7 +149,7 @@ def sway_pressure(breadth, depth, amplitude, omega, x, y, *, rho=1000.0, g=9.81,
     k = md.k
     xi = np.asarray(x, float)[..., None] + 0.5 * L
     yy = np.asarray(y, float)[..., None]
-    ch_y = (np.exp(k * (yy - h)) + np.exp(-k * (yy + h))) / (1.0 + np.exp(-2.0 * k * h))   # cosh(k y) / cosh(k h)
+    ch_y = _cosh_ratio(k, yy, h)
     r_dot = -(omega**2) * a / (k * np.tanh(k * h))                                       # R_n'
     return -rho * xdd * np.asarray(x, float) - rho * np.sum(r_dot * np.cos(k * xi) * ch_y, axis=-1)
 

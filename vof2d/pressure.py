@@ -22,6 +22,8 @@ Gauge: the pressures are relative to the gas at the centre of the roof, where a 
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -77,6 +79,13 @@ def point_pressures(p, c, x0, y0, dx, dy, rg, rl, gx, gy, w, wd, ref_x, ref_y, p
     ref = _at(p, c, x0, y0, dx, dy, rg, rl, gx, gy, w, wd, ref_x, ref_y)
     for k in range(points.shape[0]):
         out[k] = _at(p, c, x0, y0, dx, dy, rg, rl, gx, gy, w, wd, points[k, 0], points[k, 1]) - ref
+
+
+def outside(x, y, breadth, height):
+    """Whether the point (x, y) (tank coordinates, m) lies outside the closed breadth x height tank,
+    walls and roof included (to round-off), or is not finite."""
+    tol = 1e-9 * (breadth + height)
+    return not (math.isfinite(x) and math.isfinite(y) and abs(x) <= 0.5 * breadth + tol and -tol <= y <= height + tol)
 
 
 def wall_points(breadth, height, n0, n1):

@@ -31,7 +31,7 @@ from .loads import Loads, _extrapolate, momenta, substep_loads
 from .multigrid import PressureSolveError
 from .plic import reconstruct
 from .poisson import TANK_TOL, PressureSolver, close_divergence
-from .pressure import point_pressures
+from .pressure import outside, point_pressures
 from .momentum import transport_momentum, viscous_forces
 
 
@@ -157,10 +157,8 @@ class Tank:
     # ------------------------------------------------------------ set-up
     def _probe_points(self, points):
         pts = np.array(points, float).reshape(-1, 2) if len(points) else np.zeros((0, 2))
-        tol = 1e-9 * (self.breadth + self.height)
         for k, (x, y) in enumerate(pts):
-            if not (np.isfinite(x) and np.isfinite(y) and abs(x) <= 0.5 * self.breadth + tol
-                    and -tol <= y <= self.height + tol):
+            if outside(x, y, self.breadth, self.height):
                 raise ValueError(f"pressure probe {k + 1} at ({x:g}, {y:g}) m is outside the tank "
                                  f"([-{0.5 * self.breadth:g}, {0.5 * self.breadth:g}] x [0, {self.height:g}] m)")
         return pts

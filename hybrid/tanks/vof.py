@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from vof2d import AIR, Fluid, Tank, TankMotion
-from vof2d.linear import forced_modes, odd_modes, relative_velocity
+from vof2d.linear import start_on_linear_response
 
 from ..checks import InputError
 from ..ship import ShipState
@@ -83,18 +83,12 @@ class VofTank(TankBase):
 
     def start_periodic(self, omega, x, modes=60):
         """Start the section at t = 0 on the linear periodic solution for the ship's harmonic motion
-        x (6,) complex (exp(+i w t)): the odd modes' surface and flow (vof2d.linear.forced_modes and
-        relative_velocity) for the section's sway and heel, modal damping linear_damping_ratio."""
+        x (6,) complex (exp(+i w t)): the odd modes' surface and flow (vof2d.linear.start_on_linear_response)
+        for the section's sway and heel, modal damping linear_damping_ratio."""
         q = self.J @ np.asarray(x, complex)
-        t = self.tank
-        md = odd_modes(t.breadth, t.fill_depth, self.centre[1], g=self.g, modes=modes)
-        a = forced_modes(md, omega, -omega**2 * q[0], q[2], g=self.g, damping_ratio=self.linear_damping_ratio)
-        a0, a_dot = a.real, (1j * omega * a).real
-        xi = lambda xs: np.asarray(xs, float)[..., None] + 0.5 * t.breadth
-        surface = lambda xs: np.sum(a0 * np.cos(md.k * xi(xs)), axis=-1)
-        phi_dot = float((1j * omega * q[2]).real)
-        velocity = lambda xs, ys: relative_velocity(md, t.fill_depth, a_dot, phi_dot, xs, ys)
-        t.start_flow(surface, velocity, self._motion(ShipState.harmonic(omega, x)))
+        start_on_linear_response(self.tank, omega, -omega**2 * q[0], q[2], self._motion(ShipState.harmonic(omega, x)),
+                                 centre_height=self.centre[1], g=self.g, damping_ratio=self.linear_damping_ratio,
+                                 modes=modes)
 
     @property
     def pressure_names(self):
