@@ -164,7 +164,16 @@ class CollisionCase:
                 for n, x, m, f in zip(names, self.tank_x, test.water, test.fill_ratio) if m > 0]
 
 
-def _ship(t, name, dims=None):
+# m / (rho L B T) of a model on the box of its length, breadth and draught. Hulls lie in about
+# 0.35..1.0, but Table 1's own rows give 0.82 (struck) to 1.02 (striking, dry 7.5 cm; the paper gives
+# no waterline dimensions), so 1.1 keeps every row with margin; a draught or mass off by a factor is refused.
+BLOCK_COEFFICIENT = (0.35, 1.1)
+# |test mass / loading mass - 1|: Tables C1/C2 against Table 1 agree within 0.74 % (S2, 41.0 vs
+# 40.7 kg); 3 % keeps that with margin and refuses water that does not belong to the loading.
+TEST_MASS_TOLERANCE = 0.03
+
+
+def _ship(t, name, rho, dims=None):
     """A ShipModel from its table; dims: (length, breadth) defaults, the striking ship's."""
     length = t.get("length", float, dims[0] if dims else ..., positive=True)
     breadth = t.get("breadth", float, dims[1] if dims else ..., positive=True)
@@ -178,6 +187,12 @@ def _ship(t, name, dims=None):
     if any(x < 0 for x in mu):
         raise CaseError(f"{t.source}: [{t.where}] added_mass: coefficients must be >= 0, got {mu}")
     cd = t.get("sway_drag_coefficient", float, 0.0, nonneg=True)
+    cb = mass / (rho * length * breadth * draught)
+    lo, hi = BLOCK_COEFFICIENT
+    if not lo <= cb <= hi:
+        raise CaseError(f"{t.source}: [{t.where}] draught: {draught:g} m for {mass:g} kg on a {length:g} x {breadth:g} m "
+                        f"hull in {rho:g} kg/m^3 water gives a block coefficient m / (rho L B T) = {cb:.3g}, outside {lo:g}..{hi:g}; give the "
+                        f"draught at which this mass floats (about {mass / (rho * length * breadth * 0.9):.3g} m at 0.9)")
     return ShipModel(name, length, breadth, draught, mass, kg, lcg, radii, (mu1, *mu), cd)
 
 
@@ -199,12 +214,15 @@ def load_collision_case(path) -> CollisionCase:
     s.done()
     dims = (length, breadth)
     b = root.table("struck")
-    struck = _ship(b, "struck", None)
+    struck = _ship(b, "struck", rho, None)
     b.done()
     loadings = {}
     for t in root.tables("loadings"):
         nm = t.get("name", str)
-        loadings[nm] = _ship(t, nm, dims)
+        if nm in loadings:      # a second row would silently replace the first
+            raise CaseError(f"{path}: [{t.where}] name: {nm!r} is already the name of another loading; "
+                            "give each loading its own name")
+        loadings[nm] = _ship(t, nm, rho, dims)
         t.done()
     if not loadings:
         raise CaseError(f"{path}: [[loadings]]: none given; add the striking ship's mass properties (Table 1)")
@@ -215,6 +233,15 @@ def load_collision_case(path) -> CollisionCase:
     tank_x = tuple(tk.get("x_centres", list, ..., length=2))
     tank_bottom = tk.get("bottom_above_base", float, _default(CollisionCase, "tank_bottom_above_base"), nonneg=True)
     tk.done()
+    for side, x in zip(("fore", "aft"), tank_x):
+        reach = abs(x) + tank_length / 2
+        if reach > length / 2:
+            raise CaseError(f"{path}: [tanks] x_centres: the {side} tank at {x:g} m, {tank_length:g} m long, reaches "
+                            f"{reach:g} m from midship, outside the striking ship ([striking] length {length:g} m, "
+                            f"{length / 2:g} m each way); move or shorten the tank")
+    if tank_x[0] - tank_x[1] < tank_length:   # the water is given [fore, aft]: a swapped pair is wrong too
+        raise CaseError(f"{path}: [tanks] x_centres: {list(tank_x)} must be [fore, aft] centres at least the tank "
+                        f"length {tank_length:g} m apart, fore first; the tanks overlap or are swapped")
 
     bl = root.table("bulb")
     bulb = Bulb(bl.get("height_above_base", float, ..., positive=True), bl.get("nose_radius", float, ..., positive=True),
@@ -223,7 +250,7 @@ def load_collision_case(path) -> CollisionCase:
     bl.done()
 
     sl = root.table("sloshing", None)
-    cells = sl.get("vof_cells", list, [96, 25], length=2, positive=True)
+    cells = sl.get("vof_cells", list, [96, 25], length=2, positive=True, quantity="count")
     fit = sl.get("log_decrement_fit", list, None, length=3)
     sloshing = Sloshing(sl.get("modes", int, 3, positive=True), sl.get("log_decrement", float, 0.3, nonneg=True),
                         None if fit is None else tuple(fit), (int(cells[0]), int(cells[1])),
@@ -238,6 +265,9 @@ def load_collision_case(path) -> CollisionCase:
     tests = []
     for t in root.tables("tests"):
         nm = t.get("name", str)
+        if any(o.name == nm for o in tests):
+            raise CaseError(f"{path}: [{t.where}] name: {nm!r} is already the name of another test; "
+                            "give each test its own name")
         water = tuple(t.get("water", list, ..., length=2))
         if any(w < 0 for w in water):
             raise CaseError(f"{t.source}: [{t.where}] water: masses must be >= 0 kg, got {water}")
@@ -248,10 +278,24 @@ def load_collision_case(path) -> CollisionCase:
                     raise CaseError(f"{t.source}: [{t.where}] fill_ratio: {fill} does not fit water {water} "
                                     f"in tanks {tank_length} m long and {tank_height} m high; give h_w / l_T "
                                     "> 0 exactly where there is water")
+            for side, w, f in zip(("fore", "aft"), water, fill):
+                b_t = CollisionTank(side, tank_length, tank_height, 0.0, w, f).breadth if w > 0 else 0.0
+                if b_t > breadth:
+                    raise CaseError(f"{path}: [{t.where}] fill_ratio: test {nm!r}: {w:g} kg of water at h_w / l_T = {f:g} in the "
+                                    f"{side} tank needs a tank {b_t:.3g} m wide (m / (rho l_T h_w)), wider than the "
+                                    f"striking ship ([striking] breadth {breadth:g} m); raise fill_ratio or lower water")
         loading = t.get("loading", str, choices=tuple(loadings))
-        tests.append(CollisionTest(nm, t.get("u0", float, ..., positive=True), t.get("lightship_mass", float, ..., positive=True),
-                                   water, None if fill is None else tuple(fill), loading))
+        test = CollisionTest(nm, t.get("u0", float, ..., positive=True), t.get("lightship_mass", float, ..., positive=True),
+                             water, None if fill is None else tuple(fill), loading)
         t.done()
+        # the run takes the test's mass with the loading's draught, KG and radii: they must be one condition
+        lm = loadings[loading].mass
+        if abs(test.mass / lm - 1) > TEST_MASS_TOLERANCE:
+            raise CaseError(f"{path}: [{t.where}] water: test {nm!r}: lightship_mass {test.lightship_mass:g} kg + water "
+                            f"{list(water)} kg = {test.mass:g} kg is {100 * (test.mass / lm - 1):+.1f} % off the mass "
+                            f"{lm:g} kg of its loading {loading!r}; make them agree within "
+                            f"{100 * TEST_MASS_TOLERANCE:g} % (fix water, lightship_mass or loading)")
+        tests.append(test)
     if not tests:
         raise CaseError(f"{path}: [[tests]]: none given")
     root.done()
