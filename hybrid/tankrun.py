@@ -9,7 +9,27 @@ The TOML (every key validated):
               start = "inertial-rest" | "tank-rest", centre = [x, y] (roll centre, tank coordinates)
               kind = "table": file = "motion.csv" (columns t, sway, heave, roll), centre
     [run]     duration (s), output_interval (s), probes = [x, ...] (m, free-surface elevation), snapshots (count),
-              pressure_probes = [[x, y], ...] (m, tank coordinates, walls included), impact_threshold_Pa
+              pressure_probes = [[x, y], ...] (m, tank coordinates, walls included), impact_threshold_Pa,
+              time_step (s, optional: the march step below; default chosen from the grid and the motion)
+
+Time stepping. The tank marches on a fixed step of its own, and nothing about the output enters it:
+output_interval only says when rows are written (it used to be the step the tank was advanced by,
+capping its sub-steps, so on a coarse grid the answer depended on how often it was written). The
+step is [run] time_step or, by default, the smaller of the tank's stability limits
+(vof2d.Tank.stable_substep: viscous, body force and CFL at the rigid motion's speed, over one
+period of the harmonic motion or the whole table) and 1/100 of the shorter of the motion's period
+(max|x''| / max|x'| of each degree of freedom) and the first sloshing mode's, rounded down to 1, 2
+or 5 x 10^k s: 0.01 s for cases/tank_sway.toml and for its coarser grids (10 x 8 to 100 x 70 cells).
+The tank still splits a step into equal sub-steps where its CFL limit asks (that depends on the flow
+alone); the motion is exact at each step's ends and linear between (vof2d.Tank.advance). A row
+at a whole number of steps (0.01, 0.05 or 0.1 s on a 0.01 s step) is the solver's own state at that
+step's end; a row in between (an output_interval that is not a multiple of the step, or the last
+row when the duration is not: the run then marches to the first step's end beyond it) is
+interpolated linearly between the two steps' ends, and its p_max columns take the sub-step peaks of
+the steps that ended since the row before (a step across a row gives its peak to the next row,
+the last row takes the last step's).
+An output_interval finer than the step would be rows the solver never computed: it is refused,
+naming the smallest interval allowed; give a smaller time_step to get finer rows (and a finer march).
 
 Results are written as they come (HDF5 datasets grow and are flushed, the CSV is flushed line by
 line), so a run that stops early leaves everything up to that point readable.
@@ -30,6 +50,8 @@ from .case import CaseError, read_toml
 
 WATER = (1000.0, 1.0e-6)
 AIR = (1.0, 1.48e-5)
+STEPS_PER_PERIOD = 100      # default march steps per period of the motion or the first sloshing mode
+MAX_STABILITY_SAMPLES = 5000
 
 
 class PrescribedMotion:
@@ -91,8 +113,45 @@ def _table(path, where):
     out = []
     for col in ("sway", "heave", "roll"):
         sp = CubicSpline(t, data[col])
-        out.append(lambda tt, d, sp=sp: float(sp(tt, d)))
-    return out, float(t[-1])
+        f = lambda tt, d, sp=sp: float(sp(tt, d))
+        f.spline = sp                        # for sampling many times at once (march_step)
+        out.append(f)
+    return out, t
+
+
+def _round_down(h):
+    """The largest 1, 2 or 5 x 10^k (s) not above h: a step that divides the usual output intervals."""
+    k = math.floor(math.log10(h))
+    for m, e in ((5, k), (2, k), (1, k), (5, k - 1)):
+        v = float(f"{m}e{e}")
+        if v <= h * (1 + 1e-12):
+            return v
+    return h
+
+
+def _sample(f, times, d):
+    sp = getattr(f, "spline", None)
+    return np.asarray(sp(times, d), float) if sp is not None else np.array([f(t, d) for t in times])
+
+
+def march_step(tank, motion, times):
+    """The default march step (s) of `tank` under `motion` (a PrescribedMotion), from the motion at
+    `times` (s: one period of a harmonic motion, the knots and midpoints of a table): the tank's
+    stability limits and STEPS_PER_PERIOD steps in the shorter of the motion's period and the first
+    sloshing mode's, rounded down to 1, 2 or 5 x 10^k s. Independent of the output interval."""
+    times = np.asarray(times, float)
+    k1 = math.pi / tank.breadth                      # the first sloshing mode, linear theory
+    period = 2 * math.pi / math.sqrt(tank.g * k1 * math.tanh(k1 * tank.fill_depth))
+    for f in (motion.sway, motion.heave, motion.roll):
+        v, a = np.max(np.abs(_sample(f, times, 1))), np.max(np.abs(_sample(f, times, 2)))
+        if v > 0 and a > 0:
+            period = min(period, 2 * math.pi * v / a)        # 2 pi / omega for a harmonic
+    h = period / STEPS_PER_PERIOD
+    reach = math.hypot(0.5 * tank.breadth, tank.height)
+    for t in times[::max(1, math.ceil(len(times) / MAX_STABILITY_SAMPLES))]:
+        speed = math.hypot(*motion.velocity(t)) + abs(motion.roll(t, 1)) * reach
+        h = min(h, tank.stable_substep(motion.at(t), umax=speed))
+    return _round_down(h)
 
 
 def load_tank_case(path):
@@ -125,10 +184,13 @@ def load_tank_case(path):
         parts = {"sway": _zero, "heave": _zero, "roll": _zero}
         parts[dof] = _harmonic(amp, omega)
         motion = PrescribedMotion(parts["sway"], parts["heave"], parts["roll"], centre)
+        motion_times = np.linspace(0.0, 2 * math.pi / omega, 201)
     else:
         f = mo.get("file", str)
-        (sw, hv, rl), table_end = _table(path.parent / f, f"{path}: [motion]")
+        (sw, hv, rl), knots = _table(path.parent / f, f"{path}: [motion]")
         motion = PrescribedMotion(sw, hv, rl, centre)
+        table_end = float(knots[-1])
+        motion_times = np.sort(np.concatenate([knots, 0.5 * (knots[1:] + knots[:-1])]))
     mo.done()
     run = root.table("run")
     duration = run.get("duration", float, positive=True)
@@ -137,6 +199,7 @@ def load_tank_case(path):
     snapshots = run.get("snapshots", int, 8, positive=True)
     pressure_probes = run.get_points("pressure_probes", breadth, height)
     threshold = run.get("impact_threshold_Pa", float, None, positive=True)
+    time_step = run.get("time_step", float, None, positive=True)
     run.done()
     root.done()
     if duration > table_end + 1e-9:
@@ -156,18 +219,34 @@ def load_tank_case(path):
                     pressure_probes=pressure_probes)
     except ValueError as e:
         raise CaseError(f"{path}: [tank] {e}") from None
+    if time_step is None:
+        time_step = march_step(tank, motion, motion_times)
+    _check_interval(interval, time_step, f"{path}: ")
     return {"tank": tank, "motion": motion, "start": start, "duration": duration, "interval": interval,
-            "probes": probes, "snapshots": snapshots, "impact_threshold_Pa": threshold, "source": path.read_text()}
+            "time_step": time_step, "probes": probes, "snapshots": snapshots, "impact_threshold_Pa": threshold,
+            "source": path.read_text()}
+
+
+def _check_interval(interval, step, where=""):
+    if interval < step * (1 - 1e-9):
+        raise CaseError(f"{where}[run] output_interval ({interval:g} s) is finer than the tank's time step "
+                        f"({step:g} s): rows between steps would not be computed; give output_interval >= "
+                        f"{step:g} s, or a smaller [run] time_step")
 
 
 def run_tank(spec, out_h5=None, out_csv=None, progress=True):
-    """Run the tank case; returns the arrays written (dict)."""
+    """Run the tank case; returns the arrays written (dict). The tank marches on spec["time_step"]
+    (march_step() over the run's duration if the spec has none), whatever spec["interval"] is."""
     from tqdm import tqdm
 
     tank, motion, probes = spec["tank"], spec["motion"], spec["probes"]
+    interval, duration = spec["interval"], spec["duration"]
+    step = spec.get("time_step") or march_step(tank, motion, np.linspace(0.0, duration, 2001))
+    _check_interval(interval, step)
     if spec["start"] == "inertial-rest":
         tank.impulsive_start(*motion.velocity(0.0), omega=motion.roll(0.0, 1))
-    n_out = int(round(spec["duration"] / spec["interval"]))
+    n_out = int(round(duration / interval))
+    n_steps = math.ceil(duration / step - 1e-9)
     snap_every = max(1, n_out // spec["snapshots"])
     n_p = len(tank.pressure_probes)
     columns = (["t_s"] + [f"eta_{i + 1}_m" for i in range(len(probes))] + ["Fh_N_per_m", "Fv_N_per_m", "M_Nm_per_m"]
@@ -180,6 +259,7 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
         if h5:
             h5.attrs["input_toml"] = spec["source"]
             h5.attrs["columns"] = ",".join(columns)
+            h5.attrs["time_step_s"] = step       # the march step (rows between steps' ends are interpolated)
             ds = h5.create_dataset("series", shape=(0, len(columns)), maxshape=(None, len(columns)), chunks=True, dtype="f8")
             ds.attrs["units"] = ("s | m (probes) | N/m, N/m, N m/m (tank axes, about the motion centre) | Pa "
                                  "(pressure probes: value, then the largest sub-step value since the last row; "
@@ -201,39 +281,62 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
         if writer:
             writer.writerow(columns)
             fcsv.flush()
-        dt = spec["interval"]
-        for k in tqdm(range(n_out), desc="tank", unit="out", disable=not progress):
+        tol = 1e-9 * step
+        last = None                  # (t, row values, [volume, kinetic energy]) at the last step's end
+        pending = np.full(n_p, -np.inf)      # sub-step peaks of the steps ended since the last row
+        k = 0                        # the next row, at (k + 1) * interval
+        for _ in tqdm(range(n_steps), desc="tank", unit="step", disable=not progress):
             t0 = tank.t
-            loads = tank.advance(dt, motion.at(t0), motion.at(t0 + dt))
-            row = [tank.t] + list(tank.surface_elevation(probes)) if probes else [tank.t]
-            row += [loads.force_x, loads.force_y, loads.moment]
+            loads = tank.advance(step, motion.at(t0), motion.at(t0 + step))
+            vals = list(tank.surface_elevation(probes)) if probes else []
+            vals += [loads.force_x, loads.force_y, loads.moment]
+            peak = np.zeros(0)
             if n_p:
                 value, peak = tank.take_pressures()
-                row += list(value) + list(peak)
-            rows.append(row)
-            if writer:
-                writer.writerow([f"{v:.9g}" for v in row])
-                fcsv.flush()
-            if h5:
-                for d, val in ((ds, row), (vds, [tank.liquid_volume()]), (kds, [tank.kinetic_energy()])):
-                    d.resize(d.shape[0] + 1, axis=0)
-                    d[-1] = val
-                if k % snap_every == 0 or k == n_out - 1:
-                    sds.resize(sds.shape[0] + 1, axis=0)
-                    sds[-1] = tank.vof.c
-                    tds.resize(tds.shape[0] + 1, axis=0)
-                    tds[-1] = tank.t
-                h5.flush()
-            if k % snap_every == 0 or k == n_out - 1:
-                snaps.append(tank.vof.c.copy())
-                snap_t.append(tank.t)
+                vals += list(value)
+            now = (tank.t, np.array(vals), np.array([tank.liquid_volume(), tank.kinetic_energy()]))
+            while k < n_out and (k + 1) * interval <= tank.t + tol:
+                t_row = (k + 1) * interval
+                if abs(t_row - tank.t) <= tol or last is None:       # the solver's own state
+                    v, extra = now[1], now[2]
+                    p_max = np.maximum(np.maximum(pending, peak), v[len(v) - n_p:])
+                    peak = np.full(n_p, -np.inf)                      # given to this row
+                else:                                                  # between two steps' ends
+                    w = (t_row - last[0]) / (tank.t - last[0])
+                    v, extra = (1 - w) * last[1] + w * now[1], (1 - w) * last[2] + w * now[2]
+                    p_max = np.maximum(pending, v[len(v) - n_p:])
+                    if k == n_out - 1:                                 # the last row: no next one
+                        p_max = np.maximum(p_max, peak)
+                pending = np.full(n_p, -np.inf)
+                row = [t_row] + list(v) + list(p_max)
+                rows.append(row)
+                if writer:
+                    writer.writerow([f"{x:.9g}" for x in row])
+                    fcsv.flush()
+                snap = k % snap_every == 0 or k == n_out - 1
+                if h5:
+                    for d, val in ((ds, row), (vds, extra[:1]), (kds, extra[1:])):
+                        d.resize(d.shape[0] + 1, axis=0)
+                        d[-1] = val
+                    if snap:
+                        sds.resize(sds.shape[0] + 1, axis=0)
+                        sds[-1] = tank.vof.c
+                        tds.resize(tds.shape[0] + 1, axis=0)
+                        tds[-1] = tank.t
+                    h5.flush()
+                if snap:
+                    snaps.append(tank.vof.c.copy())
+                    snap_t.append(tank.t)
+                k += 1
+            pending = np.maximum(pending, peak)
+            last = now
     finally:
         if h5:
             h5.close()
         if fcsv:
             fcsv.close()
     rows = np.array(rows)
-    result = {"columns": columns, "rows": rows, "snapshots": snaps, "snapshot_times": snap_t,
+    result = {"columns": columns, "rows": rows, "snapshots": snaps, "snapshot_times": snap_t, "time_step": step,
               "x": tank.x_c, "y": tank.y_c, "breadth": tank.breadth, "height": tank.height,
               "pressure_probes": tank.pressure_probes, "impacts": []}
     if n_p and len(rows):
@@ -280,7 +383,7 @@ def plot_tank_run(path, result, probes):
     ax2.legend(fontsize=8)
     for k, (c, ts) in enumerate(zip(snaps, times)):
         ax = fig.add_subplot(2, 6, 7 + k)
-        ax.imshow(c.T, origin="lower", cmap="Blues", vmin=0, vmax=1, aspect="auto",
+        ax.imshow(c.T, origin="lower", cmap="Blues", vmin=0, vmax=1, aspect="equal",      # the tank's true shape
                   extent=(-result["breadth"] / 2, result["breadth"] / 2, 0, result["height"]))
         ax.set_title(f"t = {ts:.2f} s", fontsize=8)
         ax.set_xticks([])
