@@ -35,6 +35,15 @@ def number(quantity):
     return parse
 
 
+def seas(text):
+    """An argparse type: beam or head seas, by name or heading (90, 180 deg)."""
+    names = {"beam": "beam", "90": "beam", "head": "head", "180": "head"}
+    try:
+        return names[text.strip().lower().removesuffix(".0")]
+    except KeyError:
+        raise argparse.ArgumentTypeError(f"{text!r}: give beam (90) or head (180)") from None
+
+
 def build_parser():
     p = _Parser(prog="hybrid", description=(
         "Ship motions in waves coupled with tank sloshing: BEM coefficients, retardation functions, "
@@ -49,7 +58,9 @@ def build_parser():
     b.set_defaults(command="bem")
     r = sub.add_parser("irf", help="retardation functions, A(inf) and diagnostics (HDF5 + PNG)")
     r.add_argument("case")
-    r.add_argument("--correction", choices=("none", "kim", "fit"), help="override the case's [irf] correction")
+    r.add_argument("--correction", choices=("none", "kim", "fit"),
+                   help="this command's tail correction in place of the case's [irf] correction (written to "
+                        "irf_CORRECTION.h5; run, rao and compare use the case's)")
     r.add_argument("--out", help="output folder (default results/CASE_NAME)")
     r.add_argument("--quiet", action="store_true")
     r.set_defaults(command="irf")
@@ -73,11 +84,17 @@ def build_parser():
             q.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping_ratio",
                            type=number("tank_damping_ratio"),
                            help="damping ratio of the linear sloshing modes, a fraction of critical")
+        q.add_argument("--vof-cells", type=number("count"), nargs=2, metavar=("NX", "NY"),
+                       help="VOF tanks: cells of each section across and up (default: the case's [tank_model] vof_cells)")
+        q.add_argument("--max-duration", type=number("duration"), metavar="S",
+                       help="time domain: s simulated at most while the run has not settled (default: the case's "
+                            "[simulation] max_duration)")
         q.add_argument("--out", help="output path")
         q.add_argument("--quiet", action="store_true")
-        q.add_argument("--start", choices=("rest", "periodic"), default="rest",
-                       help="time domain: from rest with the wave ramped up (default), or on the linear "
-                            "frequency-domain solution (ship, radiation memory, tanks) with the full wave")
+        q.add_argument("--start", choices=("rest", "periodic"),
+                       help="time domain: from rest with the wave ramped up, or on the linear frequency-domain "
+                            "solution (ship, radiation memory, tanks) with the full wave (default: periodic for VOF "
+                            "tanks, as in compare; rest otherwise)")
 
     u = sub.add_parser("run", help="one regular-wave run of the ship with its tanks (HDF5)")
     u.add_argument("case")
@@ -93,12 +110,13 @@ def build_parser():
     a = sub.add_parser("rao", help="RAOs in the time domain (one run per frequency) or the frequency domain")
     a.add_argument("case")
     a.add_argument("--domain", choices=("time", "freq", "multisine"), default="freq",
-                   help="time: one regular-wave run per frequency; multisine: one run in a periodic white-noise "
+                   help="freq (default): the frequency domain (tanks none, rigid or linear); time: one "
+                        "regular-wave run per frequency; multisine: one run in a periodic white-noise "
                         "sea on the grid's spacing, its cross-spectral RAO and coherence")
     a.add_argument("--omega", default="0.3:1.2:19", help="START:STOP:N in rad/s (default 0.3:1.2:19)")
     a.add_argument("--hs", type=number("hs"), help="multisine: significant wave height, m (default 4)")
-    a.add_argument("--periods", type=number("count"), default=2, help="multisine: periods analysed after 200 s (default 2)")
-    a.add_argument("--jobs", type=number("count"), default=1, help="parallel processes for the time domain")
+    a.add_argument("--periods", type=number("count"), help="multisine: periods analysed after 200 s (default 2)")
+    a.add_argument("--jobs", type=number("count"), help="time domain: parallel processes (default 1)")
     a.add_argument("--scheduler", help="address of a Dask distributed scheduler to run the time domain on "
                                        "(pip install dask[distributed])")
     tank_options(a)
@@ -106,10 +124,12 @@ def build_parser():
     c = sub.add_parser("compare", help="RAOs per filling four ways: FD frozen, FD linear, TD linear, "
                                         "TD VOF; and TD VOF from one multisine run")
     c.add_argument("case")
-    c.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"), action="append",
-                   help="filling, a fraction of the tank height (repeatable; default the case's)")
+    c.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"), action="extend", nargs="+",
+                   metavar="F", help="fillings, fractions of the tank height (--fill 0.18 0.37, or the flag "
+                                     "repeated; default the case's)")
     c.add_argument("--quick", action="store_true", help="coarse VOF grids and about 12 frequencies")
-    c.add_argument("--seas", action="append", choices=("beam", "head"), help="default both")
+    c.add_argument("--seas", "--heading", dest="seas", action="extend", nargs="+", type=seas, metavar="SEAS",
+                   help="beam (or 90) and/or head (or 180): --seas beam head, or the flag repeated; default both")
     c.add_argument("--amplitude", type=number("amplitude"), help="wave amplitude of the time-domain runs, m")
     c.add_argument("--jobs", type=number("count"), default=1)
     c.add_argument("--scheduler", help="Dask scheduler address")
@@ -118,8 +138,9 @@ def build_parser():
     c.set_defaults(command="compare")
     n = sub.add_parser("tanks", help="natural frequencies of the tanks (seed 002 Table I) and the free-surface GM loss")
     n.add_argument("case")
-    n.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"), action="append",
-                   help="filling, a fraction of the tank height (repeatable; default the case's)")
+    n.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"), action="extend", nargs="+",
+                   metavar="F", help="fillings, fractions of the tank height (--fill 0.18 0.37, or the flag "
+                                     "repeated; default the case's)")
     n.set_defaults(command="tanks")
     x = sub.add_parser("collide", help="ship collision tests with sloshing (seed 000): table, histories, figures")
     x.add_argument("case", help="collision case file, e.g. cases/tabri_collision.toml")
@@ -135,6 +156,51 @@ def build_parser():
     x.add_argument("--quiet", action="store_true")
     x.set_defaults(command="collide")
     return p
+
+
+def start_for(model, start=None):
+    """How a time-domain run starts when not told: VOF sections on the frequency-domain solution
+    (hybrid.runs.periodic_start; the way compare and the benchmarks run them), the rest from rest."""
+    return start or ("periodic" if model == "vof" else "rest")
+
+
+def refuse_ignored(args, model):
+    """InputError for a flag the command would accept and then not use (the answer would carry a
+    label it was not made by); model: the tank model the run will have. Called before any work."""
+    given = lambda name: getattr(args, name, None) is not None   # noqa: E731
+    rules = []
+    if model in ("none", "rigid"):
+        rules.append(("tank_damping_ratio", "--tank-damping-ratio", f"damps linear sloshing modes; the tanks are "
+                      f"{model}: give --tank linear or leave it out"))
+    elif model == "vof":
+        rules.append(("tank_damping_ratio", "--tank-damping-ratio", "damps linear sloshing modes; VOF tanks damp "
+                      "by their own viscosity: leave it out, or give --tank linear"))
+    if model != "vof":
+        rules.append(("vof_cells", "--vof-cells", f"sets the VOF sections' grid; the tanks are {model}: give --tank vof "
+                      "or leave it out"))
+    domain = getattr(args, "domain", "time")
+    if domain == "freq":
+        if model == "vof":
+            raise InputError("--domain freq --tank vof: the frequency domain has no VOF tanks; give --tank linear "
+                             "(linear sloshing modes), or --domain time / multisine for the VOF sections")
+        rules += [("amplitude", "--amplitude", "the frequency domain is linear: its RAO does not depend on the "
+                   "amplitude; leave it out, or give --domain time"),
+                  ("start", "--start", "starts a time-domain run; give --domain time")]
+    if domain != "time":
+        rules.append(("max_duration", "--max-duration", "bounds a regular-wave run in the time domain; give "
+                      "--domain time" + (" (a multisine run's length is --periods)" if domain == "multisine" else "")))
+    if domain == "multisine":
+        rules += [("amplitude", "--amplitude", "the multisine sea's height is --hs; give that instead"),
+                  ("start", "--start", "a multisine run starts from rest with its sea ramped up; leave it out")]
+    if domain != "multisine":
+        rules += [(n, f"--{n}", "sets the multisine sea; give --domain multisine or leave it out")
+                  for n in ("hs", "periods")]
+    if domain != "time":
+        rules += [(n, f"--{n}", f"spreads one run per frequency over workers; --domain {domain} has none to "
+                   "spread: leave it out") for n in ("jobs", "scheduler")]
+    for name, flag, why in rules:
+        if given(name):
+            raise InputError(f"{flag} {why}")
 
 
 def writable(d, flag="--out"):

@@ -124,16 +124,24 @@ def run_bem(case: Case, progress=True) -> HydroDatabase:
 
 
 def bem_database(case: Case, *, force=False, progress=True):
-    """(database, path, computed): the cached database if its key matches, else a new BEM run."""
+    """(database, path, computed): the cached database if its key matches, else a new BEM run,
+    announced (with its bar) unless progress is False: the first run of a case spends minutes here."""
     path = case.bem_path
     key = case.bem_key()
+    why = "--force" if force else "no cached coefficients"
     if path.exists() and not force:
         try:
             db = HydroDatabase.load(path, check=False)
             if db.meta.get("case_key") == key:
                 return db, path, False
+            why = "the hull, mass or [bem] section changed since the cache was made"
         except Exception as e:           # a damaged or foreign file: say so and recompute
             logging.getLogger(__name__).warning("cache %s unreadable (%s); recomputing", path, e)
+            why = "the cache is unreadable"
+    if progress:
+        n = len(case.bem.omega) + bool(case.bem.infinite_frequency)
+        print(f"BEM ({why}): Capytaine on the {case.name} hull at {n} frequencies, done once and cached in "
+              f"{path} (a few minutes on 2 cores)", flush=True)
     db = run_bem(case, progress=progress)
     db.meta["case_key"] = key
     db.meta["bem_version"] = str(BEM_VERSION)

@@ -46,8 +46,9 @@ class _Table:
                 raise self._err(key, "missing; add it to the case file")
             return default
         v = self.data[key]
-        lim = {**(limits(quantity) if quantity else {}), **lim, "positive": positive or lim.get("positive", False),
-               "nonneg": nonneg or lim.get("nonneg", False)}
+        lim = {**(limits(quantity) if quantity else {}), **lim}      # the quantity's limits, and these on top
+        lim["positive"] = positive or lim.get("positive", False)
+        lim["nonneg"] = nonneg or lim.get("nonneg", False)
         if kind is float:
             why = problem(v, **lim)
             if why:
@@ -317,7 +318,7 @@ def read_toml(path, what="case file"):
     if path.is_dir():
         raise CaseError(f"{path}: is a directory; give the {what} (.toml) inside it")
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
+        data = tomllib.loads(path.read_text(encoding="utf-8-sig"))     # a byte-order mark is not TOML, but harmless
     except UnicodeDecodeError:
         raise CaseError(f"{path}: not a text file (an HDF5 database or other binary?); give the {what} (.toml)") from None
     except OSError as e:
@@ -393,6 +394,15 @@ def load_case(path):
                             f"{100 * MASS_TOLERANCE:g} % of it, or leave mass out")
     if not mass.kg < (hull.depth if math.isfinite(hull.depth) else math.inf):
         raise CaseError(f"{path}: [mass] KG {mass.kg} m is above the deck ([hull] depth {hull.depth} m)")
+    if kind == "stadium":
+        # before any BEM: GM can be no larger than KB + BM with KB <= 0.6 T (a semicircular section's
+        # 0.58 T; a box's 0.5 T) and BM the stadium waterplane's I_T / V (FPSO: bound 19.5 m, BEM 18.2 m)
+        i_t = (hull.length - hull.beam) * hull.beam**3 / 12 + math.pi * hull.beam**4 / 64
+        gm_max = 0.6 * hull.draught + i_t / hull.displacement - mass.kg
+        if gm_max <= 0:
+            raise CaseError(f"{path}: [mass] KG {mass.kg} m capsizes the hull: its GM is at most {gm_max:.3g} m "
+                            f"(KB <= {0.6 * hull.draught:.3g} m, BM = {i_t / hull.displacement:.3g} m); lower KG below "
+                            f"{mass.kg + gm_max:.3g} m")
 
     b = root.table("bem")
     bem = Bem(_frequencies(b), tuple(b.get("headings_deg", list, [90.0, 180.0], quantity="heading_deg")),
@@ -406,6 +416,9 @@ def load_case(path):
                       i.get("memory", str, di.memory, choices=("convolution", "state_space")),
                       i.get("added_mass_inf", str, di.added_mass_inf, choices=("ogilvie", "direct")))
     i.done()
+    if irf.added_mass_inf == "direct" and not bem.infinite_frequency:
+        raise CaseError(f"{path}: [irf] added_mass_inf = \"direct\" needs the omega = inf BEM solve; set [bem] "
+                        "infinite_frequency = true, or added_mass_inf = \"ogilvie\"")
 
     tanks = []
     for t in root.tables("tanks"):
@@ -424,6 +437,17 @@ def load_case(path):
         if any(o.name == spec.name for o in tanks):
             raise CaseError(f"{path}: [{t.where}] name {spec.name!r} is already the name of another tank; "
                             "give each tank its own name")
+        for o in tanks:                    # two tanks cannot hold the same space (touching is fine)
+            overlap = [min(a1, b1) - max(a0, b0) for (a0, a1), (b0, b1) in (
+                (spec.x_range, o.x_range),
+                ((spec.y_centre - spec.breadth / 2, spec.y_centre + spec.breadth / 2),
+                 (o.y_centre - o.breadth / 2, o.y_centre + o.breadth / 2)),
+                ((spec.bottom_above_keel, spec.bottom_above_keel + spec.height),
+                 (o.bottom_above_keel, o.bottom_above_keel + o.height)))]
+            if min(overlap) > 1e-9 * hull.length:
+                raise CaseError(f"{path}: [{t.where}] (tank {spec.name!r}) x_range {list(spec.x_range)} overlaps tank "
+                                f"{o.name!r} ({list(o.x_range)}) by {overlap[0]:.4g} m along x (and across and up); "
+                                "move one of them")
         tanks.append(spec)
     tm, dt_ = root.table("tank_model", None), TankModelSettings()
     log_dec = tm.get("log_decrement", float, None, nonneg=True)

@@ -1,13 +1,19 @@
 """The `hybrid` command line: one subcommand per job, each on a case file."""
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
 
-from .arguments import build_parser, omega_grid, writable
+from .arguments import build_parser, omega_grid, refuse_ignored, start_for, writable
 from .case import CaseError, load_case
+from .checks import InputError
 from .failures import failure
+
+
+class Interrupted(Exception):
+    """Ctrl-C in a command whose rerun does not resume: the message says what a rerun does."""
 
 
 def _out_dir(case, out):
@@ -36,7 +42,8 @@ def cmd_irf(args):
                                   added_mass_inf=case.irf.added_mass_inf)
     for line in summary_lines(db, model):
         print(line)
-    h5 = save_radiation_model(out / "irf.h5", db, model, figure=True)
+    h5 = save_radiation_model(out / ("irf.h5" if args.correction is None else f"irf_{args.correction}.h5"), db, model,
+                              figure=True)
     print(h5.with_suffix(".png"))
     print(h5)
 
@@ -77,32 +84,65 @@ def _setup(args, case):
     from .setup import Setup
 
     return Setup.build(case, args.fill, args.tank, tank_damping_ratio=getattr(args, "tank_damping_ratio", None),
-                       roll_damping_ratio=getattr(args, "roll_damping_ratio", None))
+                       roll_damping_ratio=getattr(args, "roll_damping_ratio", None),
+                       vof_cells=tuple(args.vof_cells) if getattr(args, "vof_cells", None) else None,
+                       progress=not args.quiet)
+
+
+def _run_path(args, case, spec):
+    """Where `hybrid run` writes: --out as given (a folder: the default name inside it), else
+    results/CASE/run_<the run's key>.h5, a name no other run has (hybrid.sweep.RunSpec.key)."""
+    name = f"run_{spec.key}.h5"
+    if args.out is None:
+        return _out_dir(case, None) / name
+    out = Path(args.out)
+    return writable(out) / name if out.is_dir() or args.out.endswith(("/", "\\")) else out
 
 
 def cmd_run(args):
     from .runs import run_regular
-    from .setup import plane_for_heading
+    from .setup import filling, plane_for_heading
+    from .simulate import refuse_overwrite
+    from .sweep import RunSpec
 
     case = load_case(args.case)
+    model = _model(args, case)
+    refuse_ignored(args, model)                      # every check before the BEM and the IRF
     pictures = args.animate or args.snapshots
-    model = args.tank or case.tank_model.model
-    if pictures and model != "vof":                  # before the BEM and the IRF
+    if pictures and model != "vof":
         raise CaseError(f"--animate and --snapshots draw the VOF sections; add --tank vof (the tanks are {model})")
-    setup = _setup(args, case)
-    fill_tag = "" if setup.fill is None else f"_fill{100 * setup.fill:.0f}"
-    out = Path(args.out) if args.out else (_out_dir(case, None) / f"run_{setup.model}{fill_tag}_h{args.heading:.0f}_w{args.omega:.4f}.h5")
+    sim = case.simulation
+    period = 2 * math.pi / args.omega
+    steps = math.ceil(3 * period / min(sim.max_dt, period / sim.steps_per_period) - 1e-9)
+    if args.snapshots and args.snapshots > steps:
+        raise InputError(f"--snapshots {args.snapshots}: the last 3 wave periods the frames come from hold {steps} "
+                         f"coupling steps at {args.omega:g} rad/s; give at most {steps}")
+    start = start_for(model, args.start)
+    spec = RunSpec(args.omega, model, filling(case, args.fill), args.heading, args.amplitude, args.tank_damping_ratio,
+                   args.roll_damping_ratio, tuple(args.vof_cells) if args.vof_cells else None, args.max_duration,
+                   start)
+    out = _run_path(args, case, spec)
     writable(out.parent)
-    fill = "" if setup.fill is None else f", fill {100 * setup.fill:.0f} %"
-    print(f"{case.name}: omega {args.omega:g} rad/s, heading {args.heading:g} deg, tanks {setup.model}{fill}, "
-          f"dt {setup.time_step(args.omega):.4g} s")
+    refuse_overwrite(out, {"run_key": spec.key})
+    setup = _setup(args, case)
+    fill = "" if setup.fill is None else f", fill {100 * setup.fill:g} %"
+    grid = f", VOF sections {'x'.join(map(str, setup.inputs()['vof_cells']))} cells" if model == "vof" else ""
+    dt = setup.time_step(args.omega)
+    max_duration = args.max_duration or case.simulation.max_duration
+    print(f"{case.name}: omega {args.omega:g} rad/s, heading {args.heading:g} deg, tanks {setup.model}{fill}{grid}, "
+          f"start {start}, dt {dt:.4g} s, until settled or {max_duration:g} s", flush=True)
     from tqdm import tqdm
 
-    bar = tqdm(desc="steps", unit="step", disable=args.quiet)
+    bar = tqdm(desc="steps (stops once settled)", unit="step", total=int(math.ceil(max_duration / dt)),
+               disable=args.quiet)
     try:
         res = run_regular(setup, args.omega, amplitude=args.amplitude, heading_deg=args.heading, path=out,
-                          progress=bar.update, plane=plane_for_heading(args.heading), start=args.start,
-                          frames=max(24, args.snapshots or 0) if pictures else None)
+                          progress=bar.update, plane=plane_for_heading(args.heading), start=start,
+                          max_duration=args.max_duration, frames=max(24, args.snapshots or 0) if pictures else None,
+                          key=spec.key)
+    except KeyboardInterrupt:
+        raise Interrupted(f"interrupted: the steps done so far are in {out} (complete = False); a rerun starts "
+                          "the run over") from None
     except Exception as e:
         e.add_note(f"the steps done so far are in {out}" if out.exists() else "nothing was written")
         raise
@@ -110,8 +150,7 @@ def cmd_run(args):
         bar.close()
     print("\n".join(res.summary_lines()))
     thresholds = [spec.impact_threshold_Pa for spec in case.tanks for _ in spec.pressure_probes]
-    for s in res.impacts(thresholds if res.pressures else None):
-        print(s.line())
+    print("\n".join(res.pressure_lines(thresholds if res.pressures else None)))
     from .pictures import write_run_pictures
 
     for p in write_run_pictures(out, res, f"{case.name}, omega {args.omega:g} rad/s", plot=args.plot,
@@ -121,26 +160,48 @@ def cmd_run(args):
     return 3 if res.implausible else 0
 
 
+def _model(args, case):
+    """The tank model a command will run (the case's when --tank is not given; none without tanks)."""
+    if not case.tanks and args.tank not in (None, "none"):
+        raise InputError(f"--tank {args.tank}: {case.path} has no [[tanks]]; give --tank none or add tanks to the case")
+    model = (args.tank or case.tank_model.model) if case.tanks else "none"
+    if model == "vof" and 20.0 < getattr(args, "heading", 90.0) % 90.0 < 70.0:
+        raise InputError(f"--heading {args.heading:g} with --tank vof: a VOF section is one plane (transverse near "
+                         "beam seas, longitudinal near head or following seas) and would miss the other's sloshing; "
+                         "give a heading within 20 deg of 0, 90, 180 or 270, or --tank linear")
+    return model
+
+
 def cmd_rao(args):
     from .curves import rao_curve, write_curve
+    from .sweep import exact
 
     case = load_case(args.case)
+    refuse_ignored(args, _model(args, case))     # before the BEM: a flag it would not use is refused now
     setup = _setup(args, case)
-    tag = f"{args.domain}_{setup.model}" + ("" if setup.fill is None else f"_fill{100 * setup.fill:.0f}")
+    # every flag that changes the curve is in its folder's name: no curve writes over another's
+    extra = [f"{k}{v:g}" for k, v in (("a", args.amplitude), ("g", args.roll_damping_ratio),
+                                       ("z", args.tank_damping_ratio), ("hs", args.hs), ("p", args.periods),
+                                       ("t", args.max_duration)) if v is not None]
+    extra += [f"c{args.vof_cells[0]}x{args.vof_cells[1]}"] if args.vof_cells else []
+    extra += [f"s{args.start}"] if args.start else []
+    tag = "_".join([args.domain, setup.model] + ([] if setup.fill is None else [f"fill{exact(setup.fill, 0, 100)}"])
+                   + [f"h{exact(args.heading)}"] + extra)
     out = writable(Path(args.out) if args.out else _out_dir(case, None) / f"rao_{tag}")
     omegas, rao, coherence, notes = rao_curve(
         setup, args.domain, omega_grid(args.omega, setup.ship.database), out, heading_deg=args.heading,
         amplitude=args.amplitude, tank_damping_ratio=args.tank_damping_ratio,
-        roll_damping_ratio=args.roll_damping_ratio, start=args.start, jobs=args.jobs,
-        scheduler=args.scheduler, progress=not args.quiet, hs=args.hs, periods=args.periods)
+        roll_damping_ratio=args.roll_damping_ratio, start=start_for(setup.model, args.start), jobs=args.jobs or 1,
+        scheduler=args.scheduler, progress=not args.quiet, hs=args.hs, periods=args.periods or 2,
+        max_duration=args.max_duration)
     if notes["unsettled"]:
         print(f"warning: not settled within max_duration at omega = "
               f"{', '.join(f'{w:.3g}' for w in notes['unsettled'])} rad/s", file=sys.stderr)
-    lines, files = write_curve(out, setup, omegas, rao, coherence, args.heading, f"{args.domain} ({setup.model})",
-                               f"{case.name}: {tag}")
+    lines, files = write_curve(out, setup, omegas, rao, coherence, args.heading, args.domain, f"{case.name}: {tag}",
+                               notes)
     print("\n".join(lines + [str(f) for f in files]))
-    for w, why in notes["implausible"]:
-        print(f"IMPLAUSIBLE at omega = {w:.4g} rad/s: {why}", file=sys.stderr)
+    for where, why in notes["implausible"]:
+        print(f"IMPLAUSIBLE {where}: {why}", file=sys.stderr)
     return 3 if notes["implausible"] else 0
 
 
@@ -167,7 +228,8 @@ def cmd_compare(args):
     from .compare import compare, grid_study_line, table_lines
 
     case = load_case(args.case)
-    out = writable(Path(args.out) if args.out else _out_dir(case, None) / ("compare_quick" if args.quick else "compare"))
+    folder = ("compare_quick" if args.quick else "compare") + ("" if args.amplitude is None else f"_a{args.amplitude:g}")
+    out = writable(Path(args.out) if args.out else _out_dir(case, None) / folder)
     pngs, table, implausible = compare(case, fills=args.fill, quick=args.quick, out=out, jobs=args.jobs,
                           scheduler=args.scheduler, amplitude=args.amplitude, progress=not args.quiet,
                           headings=tuple(args.seas or ("beam", "head")))
@@ -186,11 +248,18 @@ def cmd_collide(args):
     from tqdm import tqdm
 
     from .collision import load_collision_case
+    from .collision.case import dry_twin
     from .collision.report import format_table, table_rows, wet_to_dry, write_table
     from .collision.sweep import CollisionSet
 
     case = load_collision_case(args.case)
     tests = [case.test(n) for n in args.test] if args.test else list(case.tests)
+    if args.pair is not None:
+        twin = dry_twin(args.pair)
+        if args.pair not in {t.name for t in tests} or not case.test(args.pair).wet or twin not in {
+                t.name for t in case.tests}:
+            raise InputError(f"--pair {args.pair}: give a wet test that runs here and has a dry twin in the case "
+                             f"({', '.join(t.name for t in tests if t.wet and dry_twin(t.name) in {u.name for u in case.tests})})")
     bar = None if args.quiet else (lambda t: tqdm(desc=f"{t.name} vof steps", unit="step", leave=False))
     cs = CollisionSet(case, tests, args.tank, writable(Path(args.out) if args.out else Path("results") / case.name),
                       args.duration, bar)
@@ -220,7 +289,25 @@ COMMANDS = {"bem": cmd_bem, "irf": cmd_irf, "tank": cmd_tank, "run": cmd_run, "r
             "compare": cmd_compare, "tanks": cmd_tanks, "collide": cmd_collide}
 
 
+def _terminated(signum, frame):
+    """SIGTERM ends a command as Ctrl-C does: a sweep stops its workers, finished results stay."""
+    raise KeyboardInterrupt
+
+
 def main(argv=None):
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return _main(argv)
+    before = signal.signal(signal.SIGTERM, _terminated)
+    try:
+        return _main(argv)
+    finally:
+        signal.signal(signal.SIGTERM, before)
+
+
+def _main(argv=None):
     argv = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in argv                # taken anywhere on the line, not only before the command
     argv = [a for a in argv if a != "--debug"]
@@ -234,6 +321,9 @@ def main(argv=None):
         return 0
     try:
         return COMMANDS[args.command](args) or 0
+    except Interrupted as e:
+        print(e, file=sys.stderr)
+        return 130
     except KeyboardInterrupt:
         print("interrupted: finished runs are kept; run the same command again to do the rest", file=sys.stderr)
         return 130

@@ -24,7 +24,7 @@ from .plots import plot_raos
 from .rao import peaks_and_troughs
 from .results import write_csv
 from .setup import Setup, frequency_domain, plane_for_heading
-from .sweep import MultisineSpec, RunSpec, run_sweep
+from .sweep import MultisineSpec, RunSpec, exact, run_sweep
 from .tanks import build_tanks
 
 WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF", "TD VOF multisine")
@@ -64,8 +64,8 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
         if name not in headings:
             continue
         for fill in fills:
-            frozen = Setup.build(case, fill=fill, model="rigid")
-            linear = Setup.build(case, fill=fill, model="linear")
+            frozen = Setup.build(case, fill=fill, model="rigid", progress=progress)
+            linear = Setup.build(case, fill=fill, model="linear", progress=progress)
             specs += [RunSpec(float(w), "linear", fill, heading, amplitude) for w in grid[name]]
             specs += [RunSpec(float(w), "vof", fill, heading, amplitude, vof_cells=tuple(cells),
                               max_duration=grid.get("vof_max_duration"), start=grid.get("vof_start", "rest"))
@@ -76,6 +76,12 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
                           for seed in range(1, grid.get("multisine_seeds", 1) + 1)]
             curves[(name, fill, "FD frozen")] = (fine, frequency_domain(frozen, fine, heading))
             curves[(name, fill, "FD linear")] = (fine, frequency_domain(linear, fine, heading))
+    if progress:
+        n_vof = sum(isinstance(s, RunSpec) and s.model == "vof" for s in specs)
+        n_ms = sum(isinstance(s, MultisineSpec) for s in specs)
+        print(f"frequency domain done ({len(curves)} curves); time domain: {len(specs) - n_vof - n_ms} regular-wave "
+              f"runs with linear tanks, {n_vof} with VOF sections of {cells[0]} x {cells[1]} cells and {n_ms} "
+              f"multisine run(s), on {scheduler or f'{jobs} process(es)'}, each kept in {out / 'runs'}", flush=True)
     results = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
                         desc="compare (time domain)")
     multisine_count = {}
@@ -98,7 +104,14 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
     for k, (w, rows, *settled) in list(curves.items()):
         curves[k] = (np.asarray(w), np.asarray(rows), np.asarray(settled[0] if settled else [True] * len(w), bool))
     implausible = [(s.key, r.implausible) for s, r in zip(specs, results) if r.implausible]
-    return (*write_outputs(case, curves, fills, out, headings), implausible)
+    a = case.simulation.wave_amplitude if amplitude is None else amplitude
+    hs = {s.hs for s in specs if isinstance(s, MultisineSpec)}
+    vof = f"VOF {cells[0]} x {cells[1]} cells"
+    waves = {"FD frozen": ("linear", "", ""), "FD linear": ("linear", "", ""),
+             "TD linear": (f"a = {a:g} m", a, ""), "TD VOF": (f"{vof}, a = {a:g} m", a, ""),
+             "TD VOF multisine": (f"{vof}, Hs {', '.join(f'{h:g}' for h in sorted(hs))} m, "
+                                  f"{grid.get('multisine_seeds', 1)} seed(s)", "", min(hs, default=""))}
+    return (*write_outputs(case, curves, fills, out, headings, waves, tuple(cells)), implausible)
 
 
 def peak_settled(omega, settled, w_peak):
@@ -118,7 +131,17 @@ def tank_marks(case, fill, heading_deg):
     return [(w0, f"{'/'.join(n)} {w0:.3f}") for w0, n in marks.items()]
 
 
-def write_outputs(case, curves, fills, out, headings):
+def curve_label(way, detail, settled):
+    """A curve's legend: its way, what it was made with, and how many of its runs did not settle."""
+    off = int(np.sum(~np.asarray(settled, bool)))
+    return f"{way} ({detail}" + (f"; {off} of {len(settled)} not settled: hollow" if off else "") + ")"
+
+
+def write_outputs(case, curves, fills, out, headings, waves=None, cells=None):
+    """The figures, curves.csv and peaks.csv. waves: {way: (legend detail, wave amplitude m or "",
+    Hs m or "")}; cells: the VOF sections' grid."""
+    waves = waves or {}
+    grid = "" if cells is None else f"{cells[0]}x{cells[1]}"
     lines, table = [], []
     all_rows = []
     for name, heading, dof, label in HEADINGS:
@@ -126,36 +149,44 @@ def write_outputs(case, curves, fills, out, headings):
             continue
         for fill in fills:
             sel = {way: curves[(name, fill, way)] for way in WAYS if (name, fill, way) in curves}
-            png = plot_raos(out / f"{label}_{name}_fill{100 * fill:.0f}.png", sel, heading, tank_marks(case, fill, heading),
+            shown = {curve_label(way, waves.get(way, ("",))[0], c[2]) if way in waves else way: c
+                     for way, c in sel.items()}
+            png = plot_raos(out / f"{label}_{name}_fill{exact(fill, 0, 100)}.png", shown, heading,
+                            tank_marks(case, fill, heading),
                             f"{case.name}: {label} RAO, {name} seas, filling {100 * fill:.0f} %", dofs=(dof,))
             lines.append(str(png))
             for way, (w, r, settled) in sel.items():
                 amp = np.degrees(np.abs(r[:, dof]))
+                _, a, hs = waves.get(way, ("", "", ""))
+                vof = grid if "VOF" in way else ""
                 for wi, ai, ri, si in zip(w, amp, r[:, dof], settled):
-                    all_rows.append([name, fill, way, wi, ai, math.degrees(np.angle(ri)), si])
+                    all_rows.append([name, fill, way, wi, ai, math.degrees(np.angle(ri)), bool(si), a, hs, vof])
                 peaks, troughs = peaks_and_troughs(w, amp)
                 for kind, items in (("peak", peaks), ("trough", troughs)):
-                    for wi, ai in items:
-                        table.append([name, label, fill, way, kind, wi, ai, peak_settled(w, settled, wi)])
+                    for wi, ai, dw in items:
+                        table.append([name, label, fill, way, kind, wi, ai, peak_settled(w, settled, wi), dw, a, hs,
+                                      vof])
     # settled: the run's Fourier windows agreed within 1 % before its max_duration; where they did
     # not (a beating run) the amplitude is that of its last window, one value within the range
-    # the last windows span
-    write_csv(out / "curves.csv", ["seas", "fill", "way", "omega_rad_s", "amplitude_deg_per_m", "phase_deg", "settled"],
-              [r[:6] + [bool(r[6])] for r in all_rows], [None, "g", None, ".5g", ".6g", ".4g", None])
-    write_csv(out / "peaks.csv", ["seas", "dof", "fill", "way", "kind", "omega_rad_s", "amplitude_deg_per_m", "settled"],
-              [r[:7] + [bool(r[7])] for r in table], [None, None, "g", None, None, ".4f", ".4f", None])
+    # the last windows span. A peak is the largest sample (its frequency within omega_resolution).
+    tail = ["wave_amplitude_m", "hs_m", "vof_cells"]
+    write_csv(out / "curves.csv", ["seas", "fill", "way", "omega_rad_s", "amplitude_deg_per_m", "phase_deg", "settled",
+                                   *tail], all_rows, [None, "g", None, ".5g", ".6g", ".4g", None, "g", "g", None])
+    write_csv(out / "peaks.csv", ["seas", "dof", "fill", "way", "kind", "omega_rad_s", "amplitude_deg_per_m", "settled",
+                                  "omega_resolution_rad_s", *tail], table,
+              [None, None, "g", None, None, ".4f", ".4f", None, ".4f", "g", "g", None])
     return lines, table
 
 
 def table_lines(table):
     """The printed table of peaks and troughs (compare()'s rows), runs not settled marked *."""
-    out = [f"{'seas':5s} {'dof':5s} {'fill':>5s} {'way':10s} {'kind':6s} {'omega':>7s} {'deg/m':>7s}"]
+    out = [f"{'seas':5s} {'dof':5s} {'fill':>5s} {'way':10s} {'kind':6s} {'omega':>7s} {'deg/m':>7s}  "
+           f"{'omega within':s}"]
     unsettled = False
-    for seas, dof, fill, way, kind, w, a, settled in table:
-        if a > 1e-3:
-            unsettled |= not settled
-            out.append(f"{seas:5s} {dof:5s} {100 * fill:4.0f}% {way:10s} {kind:6s} {w:7.3f} {a:7.3f}"
-                       f"{'' if settled else ' *'}")
+    for seas, dof, fill, way, kind, w, a, settled, dw, *_ in table:
+        unsettled |= not settled
+        out.append(f"{seas:5s} {dof:5s} {100 * fill:4.0f}% {way:10s} {kind:6s} {w:7.3f} {a:7.3f}  +-{dw:.3f}"
+                   f"{'' if settled else ' *'}")
     if unsettled:
         out.append("* from runs that did not settle within their longest duration: the amplitude of the last "
                    "Fourier window of a run still beating")

@@ -15,13 +15,15 @@ from .sweep import MultisineSpec, RunSpec, run_sweep
 
 
 def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, tank_damping_ratio=None,
-              roll_damping_ratio=None, start="rest", jobs=1, scheduler=None, progress=True, hs=None, periods=2):
+              roll_damping_ratio=None, start="rest", jobs=1, scheduler=None, progress=True, hs=None, periods=2,
+              max_duration=None):
     """(omegas, RAO (n, 6) complex, coherence (n, 6) or None, notes): notes["unsettled"] the
     frequencies of runs that did not settle, notes["implausible"] (omega, why) of runs beyond
     linear theory (hybrid.rao.implausible). domain: "freq", "time" or "multisine"; runs are stored under `out` (hybrid.sweep)."""
     case = setup.case
     if domain == "freq":
-        return omegas, frequency_domain(setup, omegas, heading_deg), None, {"unsettled": [], "implausible": []}
+        return omegas, frequency_domain(setup, omegas, heading_deg), None, {"unsettled": [], "implausible": [],
+                                                                            "settled": np.ones(len(omegas), bool)}
     if domain == "multisine":
         hs = optional("hs", hs)
         periods = check("periods", periods, "count")
@@ -30,45 +32,72 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, t
         spec = MultisineSpec.on_grid(dw, float(omegas[0]), float(omegas[-1]), setup.ship.database.omega,
                                      hs=hs or 4.0, periods=periods, model=setup.model, fill=setup.fill,
                                      heading_deg=heading_deg, tank_damping_ratio=tank_damping_ratio,
-                                     roll_damping_ratio=roll_damping_ratio)
-        if progress:
-            print(f"multisine: {spec.harmonics().size} harmonics {dw:.4g} rad/s apart (period {spec.period:.1f} s), "
-                  f"Hs {spec.hs:g} m, {spec.duration:.0f} s simulated")
+                                     roll_damping_ratio=roll_damping_ratio, vof_cells=setup.vof_cells,
+                                     vof_max_substep=setup.vof_max_substep)
+        h = spec.harmonics()
+        # always said: the harmonics are the spacing's multiples, not START + k spacing
+        print(f"multisine: {h.size} harmonics {dw:.4g} rad/s apart, {h[0]:.4g} to {h[-1]:.4g} rad/s (the multiples "
+              f"of the spacing; period {spec.period:.1f} s), Hs {spec.hs:g} m, {spec.duration:.0f} s simulated",
+              flush=True)
         (r,) = run_sweep(case.path, [spec], out, jobs=1, scheduler=scheduler, progress=progress,
                          desc="RAO (multisine)")
         w, rao, coherence = spec.curve(r)
-        return w, rao, coherence, {"unsettled": [], "implausible": []}
+        return w, rao, coherence, {"unsettled": [], "implausible": [("in the multisine run", r.implausible)]
+                                   if r.implausible else [], "hs": spec.hs, "settled": np.ones(len(w), bool)}
     specs = [RunSpec(float(w), setup.model, setup.fill, heading_deg, amplitude, tank_damping_ratio, roll_damping_ratio,
-                     start=start) for w in omegas]
+                     vof_cells=setup.vof_cells, max_duration=max_duration, start=start,
+                     vof_max_substep=setup.vof_max_substep) for w in omegas]
     res = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
                     desc="RAO (time domain)")
     return omegas, np.array([r.rao for r in res]), None, {
         "unsettled": [r.omega for r in res if not r.settled],
-        "implausible": [(r.omega, r.implausible) for r in res if r.implausible]}
+        "implausible": [(f"at omega = {r.omega:.4g} rad/s", r.implausible) for r in res if r.implausible],
+        "settled": np.array([bool(r.settled) for r in res]), "amplitude": res[0].amplitude}
 
 
-def write_curve(out, setup, omegas, rao, coherence, heading_deg, label, title):
-    """rao.csv (amplitude and phase per DOF, and the coherence if any) and rao.png of a curve, and
-    the lines that say its largest value, peaks and troughs in the DOF the tanks' plane follows:
-    (lines, [png, csv])."""
-    from .compare import tank_marks
+def way_name(domain, model):
+    """The name of a way of making an RAO, the same in every figure and table (hybrid.plots.WAY_COLOURS)."""
+    tanks = {"none": "no tanks", "rigid": "frozen", "linear": "linear", "vof": "VOF"}[model]
+    return {"freq": f"FD {tanks}", "time": f"TD {tanks}", "multisine": f"TD {tanks} multisine"}[domain]
+
+
+def write_curve(out, setup, omegas, rao, coherence, heading_deg, domain, title, notes):
+    """rao.csv (amplitude and phase per DOF, the coherence if any, whether each run settled, the
+    wave and the VOF grid it was made with) and rao.png of a curve, and the lines that say its
+    largest value, peaks and troughs in the DOF the tanks' plane follows: (lines, [png, csv])."""
+    from .compare import curve_label, tank_marks
     from .plots import plot_raos
 
+    settled = np.asarray(notes["settled"], bool)
+    amplitude, hs = notes.get("amplitude", ""), notes.get("hs", "")
+    cells = setup.inputs().get("vof_cells")
+    grid = f"{cells[0]}x{cells[1]}" if cells else ""
     header, rows = rao_table(omegas, rao)
     if coherence is not None:
         header += [f"{d}_coherence" for d in DOFS]
         rows = [row + list(c) for row, c in zip(rows, coherence)]
+    header += ["settled", "wave_amplitude_m", "hs_m", "vof_cells"]
+    rows = [row + [bool(s), amplitude, hs, grid] for row, s in zip(rows, settled)]
     csv = out / "rao.csv"
-    write_csv(csv, header, rows)
+    write_csv(csv, header, rows, [None] * (len(header) - 4) + [None, "g", "g", None])
+    detail = ", ".join(filter(None, [f"VOF {cells[0]} x {cells[1]} cells" if cells else "",
+                                     f"a = {amplitude:g} m" if amplitude != "" else "",
+                                     f"Hs {hs:g} m" if hs != "" else "", "linear" if domain == "freq" else ""]))
+    way = way_name(domain, setup.model)
     marks = tank_marks(setup.case, setup.fill, heading_deg) if setup.model in ("linear", "vof") else []
-    png = plot_raos(out / "rao.png", {label: (omegas, rao)}, heading_deg, marks, title)
+    png = plot_raos(out / "rao.png", {curve_label(way, detail, settled): (omegas, rao, settled)}, heading_deg, marks,
+                    title)
     i = 4 if plane_for_heading(heading_deg) == "longitudinal" else 3    # the DOF the VOF sections' plane follows
     amp = np.degrees(np.abs(rao[:, i]))
     k = int(np.argmax(amp))
-    lines = [f"{DOFS[i]} RAO maximum {amp[k]:.3f} deg/m at {omegas[k]:.3f} rad/s"]
+    lines = [f"{way} ({detail}): {DOFS[i]} RAO maximum {amp[k]:.3f} deg/m at {omegas[k]:.3f} rad/s"
+             + ("" if settled[k] else " (not settled)")]
     peaks, troughs = peaks_and_troughs(omegas, amp)
     for name, items in (("peaks", peaks), ("troughs", troughs)):
         lines.append(f"{DOFS[i]} {name}: "
-                     + ("; ".join(f"{v:.3f} deg/m at {w:.3f} rad/s" for w, v in items) or "none inside the range"))
+                     + ("; ".join(f"{v:.3f} deg/m at {w:.3f} +- {dw:.3f} rad/s" for w, v, dw in items)
+                        or "none inside the range"))
+    if not settled.all():
+        lines.append(f"{int((~settled).sum())} of {len(settled)} runs did not settle (settled = 0 in rao.csv; "
+                     "hollow in rao.png)")
     return lines, [png, csv]
-

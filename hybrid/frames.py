@@ -2,9 +2,9 @@
 section with the ship's motion at that instant.
 
 Kept: the last `keep` frames, one every `interval` seconds (what an animation of the settled
-motion shows), and two frames a report carries: the instant of the largest heel of the sections
-(roll in beam seas, pitch in head seas) and that of the largest wall pressure (the largest
-sub-step peak of any pressure probe). Written to the run's HDF5 group "frames" at each flush, so
+motion shows), and the frames a report carries: the instant of the largest heel of the sections
+(roll in beam seas, pitch in head seas) and, for each section, that of its own largest wall
+pressure (the largest sub-step peak of its pressure probes). Written to the run's HDF5 group "frames" at each flush, so
 a run that stops part way keeps the frames it had.
 """
 from __future__ import annotations
@@ -43,7 +43,7 @@ class Frames:
         self.sections, self.interval, self.keep = list(sections), float(interval), int(keep)
         self.recent = deque(maxlen=self.keep)
         self.largest_heel: Frame | None = None
-        self.largest_pressure: Frame | None = None
+        self.largest_pressure = [None] * len(self.sections)      # per section: Frame of its own largest
         self._next = 0.0
 
     @classmethod
@@ -73,14 +73,17 @@ class Frames:
         if t >= self._next - 1e-9 * self.interval:
             frame = make()
             self.recent.append(frame)
-            while self._next <= t + 1e-9 * self.interval:     # on the nominal times: no drift of the phase
-                self._next += self.interval
+            # the next nominal time after t (no drift of the phase, and no loop over skipped times)
+            self._next = (math.floor(t / self.interval + 1e-9) + 1) * self.interval
         if self.largest_heel is None or abs(heel) > abs(self.largest_heel.heel):
             frame = frame or make()
             self.largest_heel = frame
-        if len(peak) and (self.largest_pressure is None or np.max(peak) > np.max(self.largest_pressure.pressure)):
-            frame = frame or make()
-            self.largest_pressure = frame
+        for k, info in enumerate(self.sections):
+            mine = slice(info.first_probe, info.first_probe + len(info.pressure_probes))
+            best = self.largest_pressure[k]
+            if len(info.pressure_probes) and (best is None or np.max(peak[mine]) > np.max(best.pressure[mine])):
+                frame = frame or make()
+                self.largest_pressure[k] = frame
 
     def write(self, h5):
         """The frames into the HDF5 group "frames" (replacing what an earlier flush wrote)."""
@@ -91,8 +94,8 @@ class Frames:
         g = h5.create_group("frames")
         g.attrs["sections"] = ",".join(s.name for s in self.sections)
         g.attrs["interval_s"] = self.interval
-        for key, frames in (("recent", list(self.recent)), ("largest_heel", [self.largest_heel]),
-                            ("largest_pressure", [self.largest_pressure])):
+        by_section = [(f"largest_pressure_{s.name}", [f]) for s, f in zip(self.sections, self.largest_pressure)]
+        for key, frames in (("recent", list(self.recent)), ("largest_heel", [self.largest_heel]), *by_section):
             frames = [f for f in frames if f is not None]
             if not frames:
                 continue

@@ -54,20 +54,26 @@ def _pressure_scale(frames):
 
 
 def plot_extremes(png, frames, title=""):
-    """The free surface of every section at the instants of largest heel and largest wall pressure."""
-    picks = [(f"largest {_heel_name(frames.sections[0])}", frames.largest_heel),
-             ("largest wall pressure", frames.largest_pressure)]
-    picks = [(k, f) for k, f in picks if f is not None]
+    """The free surface of every section at the instant of the largest heel, and each section at the
+    instant of its own largest wall pressure."""
     n = len(frames.sections)
-    vmax = _pressure_scale([f for _, f in picks])
-    fig, axes = plt.subplots(len(picks), n, figsize=(4.2 * n, 3.9 * len(picks)), squeeze=False)
-    for r, (what, f) in enumerate(picks):
-        for k, info in enumerate(frames.sections):
+    rows = []
+    if frames.largest_heel is not None:
+        rows.append((f"largest {_heel_name(frames.sections[0])}", [frames.largest_heel] * n))
+    if any(f is not None for f in frames.largest_pressure):
+        rows.append(("its largest wall pressure", list(frames.largest_pressure)))
+    vmax = _pressure_scale([f for _, fs in rows for f in fs])
+    fig, axes = plt.subplots(len(rows), n, figsize=(4.2 * n, 3.9 * len(rows)), squeeze=False)
+    for r, (what, picks) in enumerate(rows):
+        for k, (info, f) in enumerate(zip(frames.sections, picks)):
+            if f is None:
+                axes[r, k].set_axis_off()
+                continue
             draw_section(axes[r, k], info, f.c[k], f.heel, f.pressure, vmax)
             peak = ""
             if f.pressure.size and len(info.pressure_probes):
                 p = f.pressure[info.first_probe:info.first_probe + len(info.pressure_probes)]
-                peak = f", p{int(np.argmax(p)) + 1} {np.max(p) / 1e3:.3g} kPa"
+                peak = f", p{int(np.argmax(p)) + 1} {np.max(p) / 1e3:.4g} kPa"
             axes[r, k].set_title(f"{info.name}: {what}\nt = {f.t:.1f} s, {_heel_name(info)} "
                                  f"{_heel_deg(info, f.heel):.2f} deg{peak}", fontsize=8)
     fig.suptitle(title, fontsize=9)
@@ -143,23 +149,34 @@ def write_snapshots(stem, frames, count):
     return out
 
 
-def plot_pressures(png, history, title=""):
+def plot_pressures(png, history, title="", settled_from=None):
     """The pressure probes' histories (kPa): each row's value, and faint the largest sub-step value
-    since the row before; one panel per tank."""
+    since the row before; one panel per tank. Probes that never rise above 2 % of their tank's
+    largest (the gas, a dry roof) are named in the panel, not drawn on top of each other near 0.
+    settled_from (s): where the analysed, settled part of the run begins (shaded before it)."""
     names = history["pressure_names"]
-    tanks = list(dict.fromkeys(n.rsplit("_", 1)[0] for n in names))
+    tank_of = [n.rsplit("_", 1)[0] for n in names]
+    tanks = list(dict.fromkeys(tank_of))
     fig, axes = plt.subplots(len(tanks), 1, figsize=(9, 2.8 * len(tanks)), sharex=True, squeeze=False)
     t = history["t"]
     for ax, tank in zip(axes[:, 0], tanks):
-        for i, n in enumerate(names):
-            if n.rsplit("_", 1)[0] != tank:
+        mine = [i for i, n in enumerate(tank_of) if n == tank]
+        top = max(float(np.max(np.abs(history["pressure_max"][:, i]))) for i in mine)
+        dry = []
+        for i in mine:
+            probe = names[i].rsplit("_", 1)[1]
+            if np.max(np.abs(history["pressure_max"][:, i])) < 0.02 * top:
+                dry.append(probe)
                 continue
-            line, = ax.plot(t, history["pressure"][:, i] / 1e3, lw=0.8, label=n.rsplit("_", 1)[1])
+            line, = ax.plot(t, history["pressure"][:, i] / 1e3, lw=0.8, label=probe)
             ax.plot(t, history["pressure_max"][:, i] / 1e3, lw=0.5, alpha=0.45, color=line.get_color())
-        ax.set_ylabel(f"{tank}: p [kPa]")
+        if settled_from is not None and settled_from > t[0]:
+            ax.axvspan(t[0], settled_from, color="0.9", zorder=0, label="transient")
+        ax.set_ylabel(f"{tank}: p (kPa)")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, ncol=4)
-    axes[-1, 0].set_xlabel("t [s]")
+        ax.legend(fontsize=7, ncol=5, title=(f"{', '.join(dry)} below {0.02 * top / 1e3:.2g} kPa: not drawn"
+                                            if dry else None), title_fontsize=7)
+    axes[-1, 0].set_xlabel("t (s)")
     fig.suptitle(title + " (faint: sub-step peak; gauge: the gas at the roof's centre)", fontsize=9)
     fig.tight_layout()
     fig.savefig(png, dpi=110)
@@ -179,7 +196,8 @@ def write_run_pictures(out, result, title, *, plot=False, animate=False, snapsho
     if plot:
         paths.append(result.plot(out.with_suffix(".png"), title))
     if (plot or animate) and has_p:
-        paths.append(plot_pressures(out.with_name(out.stem + "_pressure.png"), result.history, title))
+        paths.append(plot_pressures(out.with_name(out.stem + "_pressure.png"), result.history, title,
+                                    settled_from=getattr(result, "analysed_from", None)))
     if animate:
         ext = ".mp4" if animation.writers.is_available("ffmpeg") else ".gif"
         paths.append(write_animation(out.with_suffix(ext), result.frames))

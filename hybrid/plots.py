@@ -57,31 +57,43 @@ def plot_radiation(path, db, model, entries=((3, 3), (1, 1), (2, 2), (1, 3))):
     return path
 
 
+# one colour per way of computing an RAO, in every figure (hybrid.curves.way_name gives the names)
+WAY_COLOURS = {"FD no tanks": "0.55", "FD frozen": "k", "FD linear": "C0", "TD no tanks": "C7", "TD frozen": "C5",
+               "TD linear": "C1", "TD VOF": "C3", "TD linear multisine": "C9", "TD VOF multisine": "C2"}
+
+
+def way_colour(label):
+    """The colour of the way a curve's label begins with (the longest such name), else None."""
+    ways = [w for w in WAY_COLOURS if label == w or label.startswith(w + " ")]
+    return WAY_COLOURS[max(ways, key=len)] if ways else None
+
+
 def plot_raos(path, curves, heading_deg, marks=(), title="", dofs=None):
-    """RAO amplitudes (m/m, deg/m). curves: {label: (omega, rao (n, 6)[, settled (n,) bool])}, the
-    points of runs that did not settle drawn hollow; marks: frequencies to mark (tank natural
+    """RAO amplitudes (m/m, deg/m). curves: {label: (omega, rao (n, 6)[, settled (n,) bool])}, each in
+    its way's colour (WAY_COLOURS, by the label's first words), the points of runs that did not
+    settle drawn hollow (the label should say how many); marks: frequencies to mark (tank natural
     frequencies), as (omega, label); dofs: default those the heading excites."""
     if dofs is None:
         beam = abs(math.sin(math.radians(heading_deg))) > 0.7
         dofs = (1, 2, 3) if beam else (0, 2, 4)
-    fig, axes = plt.subplots(1, len(dofs), figsize=(4.2 * len(dofs) if len(dofs) > 1 else 6.4, 3.8), squeeze=False)
+    fig, axes = plt.subplots(1, len(dofs), figsize=(4.2 * len(dofs) if len(dofs) > 1 else 7.2, 4.4), squeeze=False)
     axes = axes[0]
     for ax, i in zip(axes, dofs):
         scale, unit = (180.0 / np.pi, "deg/m") if i >= 3 else (1.0, "m/m")
         for label, (w, r, *settled) in curves.items():
             style = "o-" if len(w) < 25 else "-"
             amp = scale * np.abs(np.asarray(r)[:, i])
-            line, = ax.plot(w, amp, style, ms=3, label=label)
+            line, = ax.plot(w, amp, style, ms=3, label=label, color=way_colour(label))
             if settled and not np.all(settled[0]):
                 off = ~np.asarray(settled[0], bool)
-                ax.plot(np.asarray(w)[off], amp[off], "o", ms=6, mfc="white", mec=line.get_color(),
-                        label=f"{label}: not settled")
+                ax.plot(np.asarray(w)[off], amp[off], "o", ms=6, mfc="white", mec=line.get_color())
         for w0, lab in marks:
             ax.axvline(w0, color="0.6", lw=0.8, ls="--")
             ax.text(w0, ax.get_ylim()[1] * 0.95, lab, rotation=90, fontsize=7, va="top", ha="right", color="0.4")
         ax.set_ylim(bottom=0)
-        _finish(ax, f"{DOFS[i]} RAO ({unit})", "omega (rad/s)", legend=(i == dofs[0]))
-    fig.suptitle(title, fontsize=10)
+        ax.set_ylabel(f"{DOFS[i]} amplitude per wave amplitude ({unit})")
+        _finish(ax, f"{DOFS[i]} RAO ({unit})", "wave frequency omega (rad/s)", legend=(i == dofs[0]))
+    fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

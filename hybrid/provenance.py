@@ -146,10 +146,14 @@ def stale_reason(directory, words, prov, suffix=".json"):
     holds no such result."""
     directory = Path(directory)
     legacy = directory / f"{words}{suffix}"
-    others = sorted(directory.glob(f"{words}_{'?' * 12}{suffix}")) + ([legacy] if legacy.exists() else [])
-    for q in others:
-        return prov.why(stored_provenance(q))
-    return None
+    others = list(directory.glob(f"{words}_{'?' * 12}{suffix}")) + ([legacy] if legacy.exists() else [])
+    if not others:
+        return None
+    # against the newest of them (the one made last is what the user last ran), and of the ways
+    # it differs the fewest: an old result made twice over is not the one to explain against
+    stored = [stored_provenance(q) for q in others]
+    reasons = [(prov.why(d), -q.stat().st_mtime_ns) for q, d in zip(others, stored)]
+    return min(reasons, key=lambda r: (r[1], r[0].count(",")))[0]
 
 
 def collision_provenance(case, test, model, duration):

@@ -20,11 +20,15 @@ ROTATIONS = (3, 4, 5)
 
 def harmonic_fit(t, y, omega):
     """Complex amplitude X (exp(+i w t)) of y over t, with a constant and a linear trend removed.
-    y may be (n,) or (n, k)."""
+    y may be (n,) or (n, k); NaN where fewer than the fit's four unknowns are sampled (a run too
+    short to hold its window)."""
     t = np.asarray(t, float)
+    y = np.asarray(y, float)
+    if len(t) < 4:
+        return np.full(y.shape[1:], np.nan + 0j)
     tc = t - t.mean()
     basis = np.stack([np.ones_like(t), tc, np.cos(omega * t), np.sin(omega * t)], axis=1)
-    coef, *_ = np.linalg.lstsq(basis, np.asarray(y, float), rcond=None)
+    coef, *_ = np.linalg.lstsq(basis, y, rcond=None)
     return coef[2] - 1j * coef[3]
 
 
@@ -61,19 +65,28 @@ def window_change(x_last, x_prev, omega, amplitude, g=9.81, floor=0.05):
     return float(np.max(np.abs(x_last - x_prev)[mask] / den[mask]))
 
 
-def peaks_and_troughs(omega, amplitude):
-    """Interior local maxima and minima of an RAO curve: lists of (omega, value), each refined by
-    a parabola through the sample and its neighbours."""
+PEAK_PROMINENCE = 0.01       # of the curve's largest value: a peak or trough must stand out by this much
+
+
+def peaks_and_troughs(omega, amplitude, prominence=PEAK_PROMINENCE):
+    """Interior local maxima and minima of a sampled RAO curve, as they are in the samples: lists of
+    (omega, value, resolution), resolution the larger sample spacing beside it (the true extremum
+    lies within it of the sample). A wiggle that stands out by less than `prominence` of the
+    curve's largest value is not a peak or trough, and no peak is below that fraction either
+    (scipy.signal.find_peaks)."""
+    from scipy.signal import find_peaks
+
     w, a = np.asarray(omega, float), np.asarray(amplitude, float)
-    peaks, troughs = [], []
-    for k in range(1, len(a) - 1):
-        for sign, out in ((1, peaks), (-1, troughs)):
-            if sign * a[k] > sign * a[k - 1] and sign * a[k] >= sign * a[k + 1]:
-                c = np.polyfit(w[k - 1:k + 2] - w[k], a[k - 1:k + 2], 2)
-                dw = -c[1] / (2 * c[0]) if c[0] != 0 else 0.0
-                dw = float(np.clip(dw, w[k - 1] - w[k], w[k + 1] - w[k]))
-                out.append((w[k] + dw, float(np.polyval(c, dw))))
-    return peaks, troughs
+    if len(a) < 3 or not np.any(a > 0):
+        return [], []
+    floor = prominence * float(np.max(a))
+    out = []
+    for sign in (1, -1):
+        ks, _ = find_peaks(sign * a, prominence=floor)
+        if sign > 0:
+            ks = ks[a[ks] >= floor]
+        out.append([(float(w[k]), float(a[k]), float(max(w[k + 1] - w[k], w[k] - w[k - 1]))) for k in ks])
+    return out[0], out[1]
 
 
 def cross_spectral_rao(t, eta, x, *, segment=None, overlap=0.5, window="hann"):

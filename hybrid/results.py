@@ -35,16 +35,18 @@ class RegularResult:
     provenance: dict | None = None   # hybrid.provenance.Provenance.to_json(), once stored
     implausible: str | None = None   # why the motion is beyond what linear theory allows (rao.implausible)
     frames: object = None            # hybrid.frames.Frames of the VOF sections, when asked for (not stored in JSON)
+    analysed_from: float | None = None   # s: the two Fourier windows that judge settling start here
 
     _JSON = {"omega": "omega_rad_s", "amplitude": "amplitude_m", "heading_deg": "heading_deg",
              "settled": "settled", "change": "window_change", "duration": "duration_s",
-             "wall_time": "wall_time_s", "implausible": "implausible"}
+             "wall_time": "wall_time_s", "implausible": "implausible", "analysed_from": "analysed_from_s"}
 
     def to_json(self):
         return {"omega_rad_s": self.omega, "amplitude_m": self.amplitude, "heading_deg": self.heading_deg,
                 "rao_real": self.rao.real.tolist(), "rao_imag": self.rao.imag.tolist(), "settled": self.settled,
                 "window_change": self.change, "duration_s": self.duration, **(self.cost or {}),
-                "wall_time_s": self.wall_time, "implausible": self.implausible, **_stored(self)}
+                "wall_time_s": self.wall_time, "implausible": self.implausible, "analysed_from_s": self.analysed_from,
+                **_stored(self)}
 
     @property
     def cpu_time(self):
@@ -58,8 +60,9 @@ class RegularResult:
             amp = abs(self.rao[i]) * (180 / math.pi if i in ROTATIONS else 1.0)
             unit = "deg/m" if i in ROTATIONS else "m/m"
             out.append(f"  {d:5s} {amp:10.4g} {unit:5s} phase {math.degrees(np.angle(self.rao[i])):7.1f} deg")
-        out.append(f"settled: {self.settled} (window-to-window change {100 * self.change:.3f} %), "
-                   f"{self.duration:.0f} s simulated in {self.wall_time:.1f} s")
+        judged = (f"window-to-window change {100 * self.change:.3f} %" if math.isfinite(self.change) else
+                  "too short to judge: the run holds less than two Fourier windows after its ramp")
+        out.append(f"settled: {self.settled} ({judged}), {self.duration:.0f} s simulated in {self.wall_time:.1f} s")
         if self.implausible:
             out.append(f"IMPLAUSIBLE: {self.implausible}; beyond linear theory by a wide margin: not an answer")
         return out
@@ -74,8 +77,24 @@ class RegularResult:
     def pressures(self):
         return _pressures(self.history)
 
-    def impacts(self, threshold=None):
-        return _impacts(self.history, threshold)
+    def impacts(self, threshold=None, since=None, until=None):
+        """hybrid.impacts.ProbeImpacts per probe over the rows since <= t < until (s; None: all)."""
+        return _impacts(self.history, threshold, since, until)
+
+    def pressure_lines(self, threshold=None):
+        """Per probe: its peak and impacts over the analysed (settled) part of the run, and apart from
+        them the largest value of the transient before it."""
+        if not self.pressures:
+            return []
+        since = self.analysed_from if self.analysed_from is not None else self.history["t"][0]
+        settled = self.impacts(threshold, since=since)
+        early = self.impacts(threshold, until=since) if since > self.history["t"][0] else [None] * len(settled)
+        part = "the settled part" if self.settled else "the last two windows (not settled)"
+        out = [f"pressure probes over {part}, t >= {since:.1f} s:"]
+        for s, e in zip(settled, early):
+            out.append("  " + s.line() + ("" if e is None else f" [transient before: peak {e.peak_Pa / 1e3:.4g} kPa "
+                                                          f"at t = {e.t_peak_s:.4g} s]"))
+        return out
 
 
 def _pressures(h):
@@ -84,13 +103,18 @@ def _pressures(h):
     return {n: (h["t"], h["pressure"][:, i], h["pressure_max"][:, i]) for i, n in enumerate(h.get("pressure_names", []))}
 
 
-def _impacts(h, threshold=None):
-    """hybrid.impacts.ProbeImpacts per pressure probe (threshold Pa: one, a list, or None for the default)."""
+def _impacts(h, threshold=None, since=None, until=None):
+    """hybrid.impacts.ProbeImpacts per pressure probe (threshold Pa: one, a list, or None for the
+    default) over the rows since <= t < until."""
     from .impacts import impact_statistics
 
     h = h or {}
     names = h.get("pressure_names", [])
-    return impact_statistics(h["t"], h["pressure"], h["pressure_max"], names, threshold) if names else []
+    if not names:
+        return []
+    t = np.asarray(h["t"])
+    keep = (t >= (-np.inf if since is None else since - 1e-9)) & (t < (np.inf if until is None else until - 1e-9))
+    return impact_statistics(t[keep], h["pressure"][keep], h["pressure_max"][keep], names, threshold)
 
 
 @dataclass
@@ -105,18 +129,18 @@ class IrregularResult:
     cost: dict | None = None       # CoupledRun.timing_attrs()
     spec: dict | None = None
     provenance: dict | None = None
+    implausible: str | None = None # why the motion is beyond what linear theory allows (rao.implausible)
 
-    _JSON = {"duration": "duration_s", "wall_time": "wall_time_s"}
+    _JSON = {"duration": "duration_s", "wall_time": "wall_time_s", "implausible": "implausible"}
     _ARRAYS = {"omega": "omega_rad_s", "coherence": "coherence", "spectrum": "spectrum_m2s"}
 
     def to_json(self):
         return {"omega_rad_s": self.omega.tolist(), "rao_real": self.rao.real.tolist(),
                 "rao_imag": self.rao.imag.tolist(), "coherence": self.coherence.tolist(),
                 "spectrum_m2s": self.spectrum.tolist(), "duration_s": self.duration, **(self.cost or {}),
-                "wall_time_s": self.wall_time, **_stored(self)}
+                "wall_time_s": self.wall_time, "implausible": self.implausible, **_stored(self)}
 
     settled = True                 # analysed over whole periods of a periodic sea: nothing to settle
-    implausible = None
     cpu_time = RegularResult.cpu_time
     pressures = RegularResult.pressures
     impacts = RegularResult.impacts

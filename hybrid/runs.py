@@ -45,12 +45,13 @@ def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, tank_
 
 
 def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None,
-                plane="transverse", max_duration=None, start="rest", frames=None):
+                plane="transverse", max_duration=None, start="rest", frames=None, key=None):
     """One regular-wave run, extended until the Fourier amplitudes have settled. plane: of the VOF
     tank sections (transverse for beam seas, longitudinal for head seas). start: "rest" (the wave
     ramped up over the case's ramp_periods) or "periodic" (ship and tanks on the linear
     frequency-domain solution at t = 0, the wave at full height: periodic_start). frames: how many
-    pictures of the VOF sections to keep per wave period (hybrid.frames; None: none)."""
+    pictures of the VOF sections to keep per wave period (hybrid.frames; None: none). key: the
+    run's name (hybrid.sweep.RunSpec.key), recorded so that no other run overwrites its file."""
     if start not in ("rest", "periodic"):
         raise ValueError(f"start must be 'rest' or 'periodic', got {start!r}")
     sim = setup.case.simulation
@@ -64,12 +65,13 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     if start == "periodic":
         x0, loads0 = periodic_start(setup, tanks, omega, amplitude, heading_deg, dt)
         periodic = (omega, x0)
+    max_duration = sim.max_duration if max_duration is None else max_duration
     inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
-              "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill, "start": start}
+              **setup.inputs(), "start": start, "max_duration_s": max_duration, "case": str(setup.case.path),
+              **({"run_key": key} if key else {})}
     rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks), inputs, pressure_names=pressure_names(tanks),
                       frames=Frames.for_run(tanks, omega, frames) if frames else None)
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec, periodic=periodic, loads0=loads0)
-    max_duration = sim.max_duration if max_duration is None else max_duration
     if start == "rest":
         duration = min(ramp + max(20 * T, 150.0), max_duration)
     else:                         # two windows: what must die out is the linear model's error alone
@@ -79,6 +81,8 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
         h = run.run(duration, progress)
         x_last, x_prev = window_fits(h["t"], h["x"], omega, sim.fit_periods)
         change = window_change(x_last, x_prev, omega, amplitude, setup.case.g)
+        if h["t"][-1] - ramp < 2 * sim.fit_periods * T - 1e-6 * T:
+            change = math.inf         # two windows after the ramp are what judges it: without them, nothing is settled
         if change <= tol:
             settled = True
             break
@@ -92,12 +96,13 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     rec.flush(complete=True, settled=settled, window_change=change, rao_real=rao.real, rao_imag=rao.imag,
               implausible=why or "", **cost)
     return RegularResult(omega, amplitude, heading_deg, rao, settled, change, float(h["t"][-1]), run.wall_time, h,
-                         cost, implausible=why, frames=rec.frames)
+                         cost, implausible=why, frames=rec.frames,
+                         analysed_from=max(float(h["t"][-1]) - 2 * sim.fit_periods * T, float(h["t"][0])))
 
 
 def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_deg=90.0, duration=3600.0, seed=1,
                   segment=None, path=None, progress=None, plane="transverse", dt=None, components=1000,
-                  spectrum="jonswap", band=None, period=None):
+                  spectrum="jonswap", band=None, period=None, key=None):
     """One long irregular-sea run and its cross-spectral RAO (the first 10 % of the record, and at
     least 200 s, are dropped as the start-up transient). period: a periodic sea of that period
     (a multiple of dt), analysed over its last whole periods without leakage."""
@@ -109,7 +114,8 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_de
     tanks = setup.tanks(plane)
     rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks),
                       {"hs_m": hs, "tp_s": tp, "peak_enhancement": peak_enhancement, "heading_deg": heading_deg, "seed": seed, "dt_s": dt,
-                       "tank_model": setup.model, "fill": -1.0 if setup.fill is None else setup.fill},
+                       **setup.inputs(), "spectrum": spectrum, "duration_s": duration, "case": str(setup.case.path),
+                       **({"run_key": key} if key else {})},
                       pressure_names=pressure_names(tanks))
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
     h = run.run(duration, progress)
@@ -126,5 +132,12 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_de
         seg = segment or min(1024.0, 0.25 * (duration - start))
         w, rao, coh, see = cross_spectral_rao(h["t"][keep], h["eta"][keep], h["x"][keep], segment=seg)
     cost = run.timing_attrs()
-    rec.flush(complete=True, **cost)
-    return IrregularResult(w, rao, coh, see, duration, run.wall_time, h, cost)
+    # the plausibility test of the regular runs, on the bins that carry the sea (elsewhere the
+    # cross-spectral ratio is noise over noise)
+    sea = see > 0.01 * see.max()
+    lin = linear_response(setup, w[sea], heading_deg)
+    rotations = [float(np.max(np.abs(h["x"][:, i]))) for i in (3, 4)]
+    why = next((r for r in (implausible(a, b) for a, b in zip(rao[sea], lin)) if r), None)
+    why = "; ".join(filter(None, [why, implausible(np.zeros(6), np.zeros(6), rotations)])) or None
+    rec.flush(complete=True, implausible=why or "", **cost)
+    return IrregularResult(w, rao, coh, see, duration, run.wall_time, h, cost, implausible=why)

@@ -29,22 +29,24 @@ class Setup:
     @classmethod
     def build(cls, case: Case, fill=None, model=None, *, tank_damping_ratio=None, roll_damping_ratio=None,
               vof_cells=None,
-              vof_max_substep=None, db=None):
+              vof_max_substep=None, db=None, progress=True):
+        """progress: announce the BEM (and show its bar) when the case's coefficients are not cached."""
         from .bem import bem_database
 
         tank_damping_ratio = optional("tank_damping_ratio", tank_damping_ratio)
         roll_damping_ratio = optional("roll_damping_ratio", roll_damping_ratio)
+        if not case.tanks:
+            if model not in (None, "none"):
+                raise InputError(f"tank model {model!r}: the case has no [[tanks]]; give --tank none or add tanks to "
+                                 "the case")
+            if fill is not None:
+                raise InputError(f"fill {fill:g}: the case has no [[tanks]] to fill; leave --fill out")
         model = model or case.tank_model.model
         if model != "none" and not case.tanks:
-            model = "none"
-        if case.tanks:
-            if fill is None:
-                if not case.fillings:
-                    raise InputError("the case has tanks but no fillings: give --fill F (fraction of the tank height)")
-                fill = case.fillings[0]
-            fill = check("fill", fill)
+            model = "none"                   # the case's default model on a tankless case: nothing to model
+        fill = filling(case, fill)
         if db is None:
-            db, _, _ = bem_database(case, progress=False)
+            db, _, _ = bem_database(case, progress=progress)
         rad = build_radiation_model(db, correction=case.irf.correction, t_max=case.irf.t_max, dt=case.irf.dt,
                                     fit_state=False, compare=False, added_mass_inf=case.irf.added_mass_inf)
         d = case.damping
@@ -58,9 +60,32 @@ class Setup:
         return build_tanks(self.case, self.fill, self.model, tank_damping_ratio=self.tank_damping_ratio, cells=self.vof_cells,
                            plane=plane, max_substep=self.vof_max_substep)
 
+    def inputs(self):
+        """What made this setup's ship and tanks, as a run file records it (HDF5 attributes)."""
+        d = {"tank_model": self.model, "fill": -1.0 if self.fill is None else self.fill,
+             "roll_damping_ratio": self.ship.roll_damping_ratio}
+        if self.model == "linear":
+            d["tank_damping_ratio"] = (self.case.tank_model.tank_damping_ratio if self.tank_damping_ratio is None
+                                       else self.tank_damping_ratio)
+        if self.model == "vof":
+            d["vof_cells"] = list(self.vof_cells or self.case.tank_model.vof_cells)
+            d["vof_max_substep_s"] = -1.0 if self.vof_max_substep is None else self.vof_max_substep
+        return d
+
     def time_step(self, omega):
         sim = self.case.simulation
         return min(sim.max_dt, 2 * math.pi / omega / sim.steps_per_period)
+
+
+def filling(case: Case, fill=None):
+    """The filling a run of this case has: the one given, else the case's first (None without tanks)."""
+    if not case.tanks:
+        return None
+    if fill is None:
+        if not case.fillings:
+            raise InputError("the case has tanks but no fillings: give --fill F (fraction of the tank height)")
+        fill = case.fillings[0]
+    return check("fill", fill)
 
 
 def plane_for_heading(heading_deg):
@@ -69,6 +94,12 @@ def plane_for_heading(heading_deg):
 
 
 def frequency_domain(setup: Setup, omegas, heading_deg=90.0):
+    """The frequency-domain RAO (n, 6) of the setup's ship with its tanks: none, frozen (rigid) or
+    linear. VOF sections have no frequency-domain form: refused, not replaced (linear_response
+    gives the linear tanks' answer in their place, saying so in its name)."""
+    if setup.model == "vof":
+        raise InputError("the frequency domain has no VOF tanks: give --tank linear (linear sloshing modes), or "
+                         "--domain time / --domain multisine for the VOF sections")
     tanks = setup.tanks() if setup.model == "linear" else []
     return frequency.response(setup.ship, omegas, heading_deg, tanks)
 

@@ -43,6 +43,31 @@ def pressure_names(tanks):
     return [f"{tk.name}_{k}" for tk in tanks for k in tk.pressure_names]
 
 
+def refuse_overwrite(path, inputs):
+    """InputError if `path` holds another run (one whose recorded inputs differ from these) or a file
+    that is not a run of this tool; a damaged or empty file, or the same run, may be written over."""
+    from .checks import InputError
+
+    path = Path(path)
+    if path.is_dir():
+        raise InputError(f"{path} is a folder; give a file name for the run (.h5), or leave --out out")
+    if not path.exists() or path.stat().st_size == 0:
+        return
+    try:
+        with h5py.File(path, "r") as h:
+            if h.attrs.get("format") != "shipslosh-run":
+                raise InputError(f"{path} is not a run file of this tool; give another --out (it is left as it is)")
+            old = {k[len("input_"):]: h.attrs[k] for k in h.attrs if k.startswith("input_")}
+    except OSError:
+        return                            # not readable as HDF5: a damaged file of a run that died
+    differ = [k for k, v in inputs.items() if k in old and not np.array_equal(np.asarray(old[k]).astype(str),
+                                                                            np.asarray(v).astype(str))]
+    if differ:
+        k = differ[0]
+        raise InputError(f"{path} holds another run ({k} {old[k]} there, {inputs[k]} here); give another --out or "
+                         "remove that file")
+
+
 class RunRecorder:
     """Time histories in memory and, if a path is given, in an HDF5 file written as it goes: a run
     that stops part way leaves a readable file (attribute complete = False)."""
@@ -58,6 +83,8 @@ class RunRecorder:
         self._written = 0
         if self.path:
             self.path.parent.mkdir(parents=True, exist_ok=True)
+            refuse_overwrite(self.path, inputs or {})
+            self._room_for(0)
             with h5py.File(self.path, "w") as h:
                 h.attrs["format"] = "shipslosh-run"
                 h.attrs["complete"] = False
@@ -90,10 +117,28 @@ class RunRecorder:
         if self.path and len(self.rows["t"]) - self._written >= self.flush_every:
             self.flush()
 
+    def _room_for(self, n):
+        """OSError (ENOSPC, naming the file) before a write the disk has no room for: a write that
+        fails inside HDF5 leaves its file handle broken (h5py then crashes the process at exit)."""
+        import errno
+        import shutil
+
+        width = sum(int(np.prod(np.shape(rows[-1]))) if rows else 1 for rows in self.rows.values())
+        need = 8 * width * (max(n - self._written, 0) + 1024) + (1 << 18)    # the rows, a chunk each, metadata
+        if self.frames is not None:
+            need += sum(c.nbytes for f in self.frames.recent for c in f.c)
+        free = shutil.disk_usage(self.path.parent).free
+        if free < need:
+            kept = (f"the rows up to t = {self.rows['t'][self._written - 1]:.4g} s are in it" if self._written else
+                    "nothing is in it yet")
+            raise OSError(errno.ENOSPC, f"no room on the disk to write the run's time histories ({free / 1e6:.2f} MB "
+                          f"free, {need / 1e6:.2f} MB needed); {kept}", str(self.path))
+
     def flush(self, complete=False, **attrs):
         if not self.path:
             return
         n = len(self.rows["t"])
+        self._room_for(n)
         with h5py.File(self.path, "a") as h:
             for name, rows in self.rows.items():
                 if n > self._written:

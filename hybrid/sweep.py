@@ -37,12 +37,23 @@ def _check_spec(spec):
             check("vof_cells", c, "count")
 
 
+def exact(x, decimals=0, scale=1):
+    """x * scale with at least `decimals` decimals and as many more as it takes to read back as x:
+    two runs whose inputs differ never share a name (omega 0.60004 is not 0.6000), and the usual
+    names keep their short form (w0.5800, fill18, h90)."""
+    for d in range(decimals, 18):
+        text = f"{x * scale:.{d}f}"
+        if abs(float(text) / scale - x) <= 1e-13 * abs(x):      # the product's round-off is not a difference
+            return text
+    return repr(float(x * scale))
+
+
 def _key_parts(spec, after_heading=()):
     """What a run's file name says of its ship and tanks (the same words for every kind of run)."""
     parts = [spec.model]
     if spec.fill is not None:
-        parts.append(f"fill{100 * spec.fill:.0f}")
-    parts.append(f"h{spec.heading_deg:.0f}")
+        parts.append(f"fill{exact(spec.fill, 0, 100)}")
+    parts.append(f"h{exact(spec.heading_deg)}")
     parts += after_heading
     if spec.tank_damping_ratio is not None:
         parts.append(f"z{spec.tank_damping_ratio:g}")
@@ -78,7 +89,7 @@ class RunSpec:
             parts.append(f"t{self.max_duration:g}")
         if self.start != "rest":
             parts.append(f"s{self.start}")
-        parts.append(f"w{self.omega:.4f}")
+        parts.append(f"w{exact(self.omega, 4)}")
         return "_".join(parts)
 
     def setup_key(self):
@@ -163,10 +174,10 @@ def run_one(case_path, spec: RunSpec, run_dir, prov=None):
         dt = spec.period / math.ceil(spec.period / setup.case.simulation.max_dt - 1e-9)
         res = run_irregular(setup, hs=spec.hs, spectrum="white", band=tuple(spec.band), period=spec.period,
                             duration=spec.duration, seed=spec.seed, heading_deg=spec.heading_deg, dt=dt,
-                            path=path, plane=plane)
+                            path=path, plane=plane, key=spec.key)
     else:
         res = run_regular(setup, spec.omega, amplitude=spec.amplitude, heading_deg=spec.heading_deg, path=path,
-                          plane=plane, max_duration=spec.max_duration, start=spec.start)
+                          plane=plane, max_duration=spec.max_duration, start=spec.start, key=spec.key)
     res.history = None                 # in the .h5; a record carries what the JSON does
     # as the JSON file holds them (tuples as lists): a record run now equals the one read back later
     res.spec, res.provenance = json.loads(json.dumps(asdict(spec))), prov.to_json()
@@ -186,6 +197,17 @@ def _read(path):
         return None
 
 
+def _complete_histories(h5):
+    """Whether h5 is a readable run file its run finished writing (attribute complete)."""
+    import h5py
+
+    try:
+        with h5py.File(h5, "r") as h:
+            return bool(h.attrs.get("complete", False)) and "t" in h and h["t"].shape[0] > 0
+    except (OSError, KeyError):
+        return False
+
+
 def lookup(run_dir, spec, prov):
     """(the stored result made by exactly this provenance or None, why the run must be redone or
     None): why names what changed if the directory holds the same run made otherwise."""
@@ -193,7 +215,13 @@ def lookup(run_dir, spec, prov):
     p = run_dir / f"{_stem(spec, prov)}.json"
     if p.exists():
         d = _read(p)
-        return (d, None) if d is not None else (None, "its result file was damaged")
+        if d is None:
+            return None, "its result file was damaged"
+        if not _complete_histories(p.with_suffix(".h5")):
+            logging.getLogger("hybrid").warning("%s: its time histories are missing, emptied or incomplete; running it "
+                                                "again", p.with_suffix(".h5"))
+            return None, "its time histories were damaged"
+        return d, None
     return None, stale_reason(run_dir, spec.key, prov)
 
 
@@ -226,6 +254,7 @@ def _ignore_interrupt():
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)     # the client's terminate() ends a worker at once
 
 
 def _run_caught(args):

@@ -191,11 +191,20 @@ def test_a_sweep_whose_runs_all_fail_ends_in_one_line(tmp_path):
     assert line.startswith("2 of 2 runs failed, the first (linear_fill18_h90_w0.4000) with ValueError: something")
 
 
-def test_a_ship_that_capsizes_is_refused(coarse_fpso, tmp_path, capsys):
-    """KG 35 m on the FPSO (KM about 32 m): the BEM's hydrostatics give C44 < 0, and the run is
-    refused in one line that names KG, instead of integrating a capsize."""
+def test_a_ship_that_capsizes_is_refused(coarse_fpso, tmp_path, capsys, monkeypatch):
+    """KG 35 m on the FPSO (KM about 31 m): refused in one line that names KG when the case is read,
+    before any BEM (its hydrostatic bound needs none), instead of integrating a capsize. KG 31.5 m
+    passes the bound (KB <= 0.6 T) and is caught by the BEM's C44 < 0 instead."""
+    import hybrid.bem
+
     case, _ = coarse_fpso
-    p = _edited(case.path, tmp_path, r"^KG = 12.85", "KG = 35.0", case.path.name)
+    monkeypatch.setattr(hybrid.bem, "run_bem", lambda *a, **k: pytest.fail("the BEM ran for a hull that capsizes"))
+    p = _edited(case.path, tmp_path, r"^KG = 12.85", "KG = 35.0", "capsized.toml")
+    assert main(["run", str(p), "--omega", "0.5", "--tank", "none", "--quiet", "--out", str(tmp_path / "r.h5")]) == 2
+    line = one_error_line(capsys)
+    assert "capsizes" in line and "KG" in line and not (tmp_path / "r.h5").exists()
+    monkeypatch.undo()
+    p = _edited(case.path, tmp_path, r"^KG = 12.85", "KG = 31.5", case.path.name)
     assert main(["run", str(p), "--omega", "0.5", "--tank", "none", "--quiet", "--out", str(tmp_path / "r.h5")]) == 2
     line = one_error_line(capsys)
     assert "no roll stiffness" in line and "KG" in line

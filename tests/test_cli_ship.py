@@ -20,9 +20,16 @@ def test_tanks_prints_table_one(capsys):
     assert rows["56%"][:3] == ["0.741", "0.711", "0.644"]
 
 
+def _number(v):
+    try:
+        return float(v)
+    except ValueError:                 # an empty cell (not applicable) or text such as vof_cells 24x17
+        return np.nan
+
+
 def read_csv(path):
     lines = Path(path).read_text().splitlines()
-    return lines[0].split(","), np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]])
+    return lines[0].split(","), np.array([[_number(v) for v in ln.split(",")] for ln in lines[1:]])
 
 
 def test_rao_time_domain_resumes_and_matches_frequency_domain(coarse_fpso, tmp_path, capsys):
@@ -90,8 +97,12 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     assert implausible == []                  # 1 m waves: every run within what linear theory allows
     assert sorted(p.split("/")[-1] for p in pngs) == ["pitch_head_fill56.png", "roll_beam_fill56.png"]
     lines = (tmp_path / "curves.csv").read_text().splitlines()
-    assert lines[0] == "seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg,settled"
+    assert lines[0] == "seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg,settled,wave_amplitude_m,hs_m,vof_cells"
     rows = [ln.split(",") for ln in lines[1:]]
+    # every row says what made it: the regular runs' 1 m amplitude, the multisine's Hs, the VOF grid
+    assert {r[7] for r in rows if r[2] in ("TD linear", "TD VOF")} == {"1"}
+    assert {(r[7], r[8]) for r in rows if r[2] == "TD VOF multisine"} == {("", "4")}
+    assert {r[9] for r in rows if "VOF" in r[2]} == {"24x17"} and {r[9] for r in rows if "VOF" not in r[2]} == {""}
     # the frequency-domain and multisine curves are settled by nature; a run's flag is its record's
     assert {r[6] for r in rows if r[2] in ("FD frozen", "FD linear", "TD VOF multisine")} == {"1"}
     records = [json.loads(p.read_text()) for p in (tmp_path / "runs").glob("*.json")]
@@ -116,7 +127,8 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     peak = max(fd.values())
     for w, a in td.items():
         assert abs(a - fd[round(w, 5)]) < 0.02 * peak, (w, a, fd[round(w, 5)])
-    assert (tmp_path / "peaks.csv").read_text().startswith("seas,dof,fill,way,kind,omega_rad_s,amplitude_deg_per_m,settled")
+    assert (tmp_path / "peaks.csv").read_text().startswith(
+        "seas,dof,fill,way,kind,omega_rad_s,amplitude_deg_per_m,settled,omega_resolution_rad_s")
 
 
 def test_rao_multisine_one_run_matches_frequency_domain(coarse_fpso, tmp_path, capsys):
@@ -128,7 +140,8 @@ def test_rao_multisine_one_run_matches_frequency_domain(coarse_fpso, tmp_path, c
     common = [str(case.path), "--fill", "0.18", "--tank", "linear", "--omega", "0.4:1.0:13"]
     assert main(["rao", *common, "--domain", "freq", "--out", str(fd_dir), "--quiet"]) == 0
     assert main(["rao", *common, "--domain", "multisine", "--out", str(ms_dir)]) == 0
-    assert "13 harmonics 0.05 rad/s apart (period 125.7 s)" in capsys.readouterr().out
+    assert "13 harmonics 0.05 rad/s apart, 0.4 to 1 rad/s (the multiples of the spacing; period 125.7 s), Hs 4 m" \
+        in capsys.readouterr().out
     header, fd = read_csv(fd_dir / "rao.csv")
     h2, ms = read_csv(ms_dir / "rao.csv")
     k, c = header.index("roll_deg_per_m"), h2.index("roll_coherence")
@@ -178,7 +191,7 @@ def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path
     (case.path.with_name("fpso_coarse_vof.bem.h5")).write_bytes(case.path.with_suffix(".bem.h5").read_bytes())
     out = tmp_path / "run.h5"
     assert main(["run", str(path), "--omega", "0.58", "--fill", "0.18", "--tank", "vof", "--animate",
-                 "--snapshots", "3", "--out", str(out), "--quiet"]) == 0
+                 "--snapshots", "3", "--out", str(out), "--quiet", "--start", "rest"]) == 0
     printed = capsys.readouterr().out
     assert "aft_p1: peak" in printed and "fore_p7: peak" in printed
     with h5py.File(out) as h:
@@ -189,7 +202,13 @@ def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path
         assert np.all(h["pressure_max"][1:] >= h["pressure"][1:])
         frames = h["frames/recent"]
         assert frames["c_aft"].shape == (72, 24, 17) and np.all(np.diff(frames["t"][()]) > 0)
-        assert "largest_heel" in h["frames"] and "largest_pressure" in h["frames"]
+        assert "largest_heel" in h["frames"]
+        # each section's extremes frame is the instant of its own largest wall pressure, not the other tank's
+        for k, tank in enumerate(("aft", "fore")):
+            own = h["pressure_max"][:, 7 * k:7 * k + 7]
+            f = h[f"frames/largest_pressure_{tank}"]
+            assert f["pressure_max"][0, 7 * k:7 * k + 7].max() == own.max()
+            assert f["t"][0] == h["t"][int(np.argmax(own.max(axis=1)))]
     depth, height = 0.18 * 32.23, 32.23
     hydro = 1000.0 * 9.81 * depth + 1.0 * 9.81 * (height - depth)
     assert abs(p0[0] - hydro) < 1e-6 * hydro and abs(p0[7] - hydro) < 1e-6 * hydro
@@ -204,5 +223,5 @@ def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path
     assert value[0] == pytest.approx(hydro, rel=1e-6) and np.all(peak[1:] >= value[1:])
     with h5py.File(out) as h:
         np.testing.assert_allclose(value, h["pressure"][:len(value), 0], rtol=1e-12)
-    assert len(res.frames.recent) == 72 and res.frames.largest_pressure is not None
+    assert len(res.frames.recent) == 72 and all(f is not None for f in res.frames.largest_pressure)
     assert res.impacts()[0].name == "aft_p1"
