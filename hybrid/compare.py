@@ -107,10 +107,11 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
     a = case.simulation.wave_amplitude if amplitude is None else amplitude
     hs = {s.hs for s in specs if isinstance(s, MultisineSpec)}
     vof = f"VOF {cells[0]} x {cells[1]} cells"
+    seeds = grid.get("multisine_seeds", 1)
     waves = {"FD frozen": ("linear", "", ""), "FD linear": ("linear", "", ""),
              "TD linear": (f"a = {a:g} m", a, ""), "TD VOF": (f"{vof}, a = {a:g} m", a, ""),
              "TD VOF multisine": (f"{vof}, Hs {', '.join(f'{h:g}' for h in sorted(hs))} m, "
-                                  f"{grid.get('multisine_seeds', 1)} seed(s)", "", min(hs, default=""))}
+                                  f"{seeds} seed{'s' if seeds != 1 else ''}", "", min(hs, default=""))}
     return (*write_outputs(case, curves, fills, out, headings, waves, tuple(cells)), implausible)
 
 
