@@ -114,7 +114,9 @@ def _impacts(h, threshold=None, since=None, until=None):
         return []
     t = np.asarray(h["t"])
     keep = (t >= (-np.inf if since is None else since - 1e-9)) & (t < (np.inf if until is None else until - 1e-9))
-    return impact_statistics(t[keep], h["pressure"][keep], h["pressure_max"][keep], names, threshold)
+    wet = h.get("pressure_wet")
+    return impact_statistics(t[keep], h["pressure_max"][keep], names, threshold,
+                             None if wet is None else np.asarray(wet)[keep], h.get("pressure_floors", 0.0))
 
 
 @dataclass

@@ -14,7 +14,7 @@ from .rao import cross_spectral_rao, implausible, window_change, window_fits
 from .results import IrregularResult, RegularResult
 from .setup import Setup, linear_response
 from .frames import Frames
-from .simulate import CoupledRun, RunRecorder, pressure_names, probe_names
+from .simulate import CoupledRun, RunRecorder, pressure_columns, probe_names
 from .tanks import build_tanks
 from .waves import RegularWave
 
@@ -69,7 +69,7 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
               **setup.inputs(), "start": start, "max_duration_s": max_duration, "case": str(setup.case.path),
               **({"run_key": key} if key else {})}
-    rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks), inputs, pressure_names=pressure_names(tanks),
+    rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks), inputs, **pressure_columns(tanks),
                       frames=Frames.for_run(tanks, omega, frames) if frames else None)
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec, periodic=periodic, loads0=loads0)
     if start == "rest":
@@ -116,7 +116,7 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_de
                       {"hs_m": hs, "tp_s": tp, "peak_enhancement": peak_enhancement, "heading_deg": heading_deg, "seed": seed, "dt_s": dt,
                        **setup.inputs(), "spectrum": spectrum, "duration_s": duration, "case": str(setup.case.path),
                        **({"run_key": key} if key else {})},
-                      pressure_names=pressure_names(tanks))
+                      **pressure_columns(tanks))
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
     h = run.run(duration, progress)
     start = max(0.1 * duration, 200.0)

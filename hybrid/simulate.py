@@ -43,6 +43,13 @@ def pressure_names(tanks):
     return [f"{tk.name}_{k}" for tk in tanks for k in tk.pressure_names]
 
 
+def pressure_columns(tanks):
+    """RunRecorder's keywords for the tanks' pressure probes: their names and the floor (Pa) of each
+    probe's impact threshold (hybrid.impacts.impact_floor of its tank)."""
+    return {"pressure_names": pressure_names(tanks),
+            "pressure_floors": [tk.impact_floor_Pa for tk in tanks for _ in tk.pressure_names]}
+
+
 def refuse_overwrite(path, inputs):
     """InputError if `path` holds another run (one whose recorded inputs differ from these) or a file
     that is not a run of this tool; a damaged or empty file, or the same run, may be written over."""
@@ -73,11 +80,13 @@ class RunRecorder:
     that stops part way leaves a readable file (attribute complete = False)."""
 
     def __init__(self, path=None, tank_names=(), probe_names=(), inputs=None, flush_every=2000, pressure_names=(),
-                 frames=None):
+                 frames=None, pressure_floors=()):
         self.path = Path(path) if path else None
-        self.rows = {"t": [], "x": [], "eta": [], "tank_load": [], "probes": [], "pressure": [], "pressure_max": []}
+        self.rows = {"t": [], "x": [], "eta": [], "tank_load": [], "probes": [], "pressure": [], "pressure_max": [],
+                     "pressure_wet": []}
         self.tank_names, self.probe_names = list(tank_names), list(probe_names)
         self.pressure_names = list(pressure_names)
+        self.pressure_floors = list(pressure_floors) or [0.0] * len(self.pressure_names)
         self.frames = frames                 # hybrid.frames.Frames, or None
         self.flush_every = flush_every
         self._written = 0
@@ -92,6 +101,7 @@ class RunRecorder:
                 h.attrs["tanks"] = ",".join(self.tank_names)
                 h.attrs["probes"] = ",".join(self.probe_names)
                 h.attrs["pressure_probes"] = ",".join(self.pressure_names)
+                h.attrs["pressure_impact_floor_Pa"] = np.asarray(self.pressure_floors, float)
                 for k, v in (inputs or {}).items():
                     h.attrs[f"input_{k}"] = v
                 nt, npb = max(len(self.tank_names), 1), max(len(self.probe_names), 1)
@@ -101,12 +111,14 @@ class RunRecorder:
                                            ("tank_load", (nt, 6), "N | N m, excess over the frozen liquid, about the reference point"),
                                            ("probes", (npb,), "m"),
                                            ("pressure", (npp,), "Pa, relative to the gas at the tank roof's centre"),
-                                           ("pressure_max", (npp,), "Pa, the largest sub-step value since the last row")):
+                                           ("pressure_max", (npp,), "Pa, the largest sub-step value since the last row"),
+                                           ("pressure_wet", (npp,), "1, the largest liquid volume fraction of the "
+                                                                    "probe's cell over the sub-steps since the last row")):
                     ds = h.create_dataset(name, shape=(0,) + shape, maxshape=(None,) + shape, dtype=float,
                                           chunks=(1024,) + shape)
                     ds.attrs["units"] = units
 
-    def add(self, t, x, eta, tank_loads, probes, pressure=(), pressure_max=()):
+    def add(self, t, x, eta, tank_loads, probes, pressure=(), pressure_max=(), pressure_wet=()):
         self.rows["t"].append(t)
         self.rows["x"].append(np.array(x))
         self.rows["eta"].append(eta)
@@ -114,6 +126,7 @@ class RunRecorder:
         self.rows["probes"].append(np.array(probes) if len(probes) else np.zeros(1))
         self.rows["pressure"].append(np.array(pressure) if len(pressure) else np.zeros(1))
         self.rows["pressure_max"].append(np.array(pressure_max) if len(pressure_max) else np.zeros(1))
+        self.rows["pressure_wet"].append(np.array(pressure_wet) if len(pressure_wet) else np.zeros(1))
         if self.path and len(self.rows["t"]) - self._written >= self.flush_every:
             self.flush()
 
@@ -155,6 +168,7 @@ class RunRecorder:
     def arrays(self):
         out = {k: np.asarray(v) for k, v in self.rows.items()}
         out["pressure_names"] = list(self.pressure_names)
+        out["pressure_floors"] = list(self.pressure_floors)
         return out
 
 
@@ -171,7 +185,7 @@ class CoupledRun:
         self.integrator.start(x0, v0, wave.force(0.0) if wave is not None else None, periodic=periodic)
         self._loads = [np.zeros((len(self.tanks), 6))] * 2 if loads0 is None else [np.asarray(l, float) for l in loads0]
         self.recorder = recorder or RunRecorder(tank_names=[t.name for t in self.tanks], probe_names=probe_names(self.tanks),
-                                                pressure_names=pressure_names(self.tanks))
+                                                **pressure_columns(self.tanks))
         self._record()
         self.wall_time = 0.0
         self.cpu_time = 0.0          # this process's CPU seconds in run(): immune to a paused or shared machine
@@ -186,9 +200,8 @@ class CoupledRun:
         s = self.integrator.state
         eta = self.wave.elevation(s.t) if self.wave is not None else 0.0
         taken = [tank.pressures() for tank in self.tanks]
-        value = np.concatenate([v for v, _ in taken]) if taken else ()
-        peak = np.concatenate([p for _, p in taken]) if taken else ()
-        self.recorder.add(s.t, s.x, eta, self._loads[-1], self._probe_values(), value, peak)
+        value, peak, wet = (np.concatenate([tk[i] for tk in taken]) if taken else () for i in range(3))
+        self.recorder.add(s.t, s.x, eta, self._loads[-1], self._probe_values(), value, peak, wet)
         if self.recorder.frames is not None:
             self.recorder.frames.add(s.t, s.x, self.tanks, peak)
 

@@ -250,7 +250,8 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
     snap_every = max(1, n_out // spec["snapshots"])
     n_p = len(tank.pressure_probes)
     columns = (["t_s"] + [f"eta_{i + 1}_m" for i in range(len(probes))] + ["Fh_N_per_m", "Fv_N_per_m", "M_Nm_per_m"]
-               + [f"p_{i + 1}_Pa" for i in range(n_p)] + [f"p_{i + 1}_max_Pa" for i in range(n_p)])
+               + [f"p_{i + 1}_Pa" for i in range(n_p)] + [f"p_{i + 1}_max_Pa" for i in range(n_p)]
+               + [f"p_{i + 1}_wet" for i in range(n_p)])
     h5 = h5py.File(out_h5, "w") if out_h5 else None
     fcsv = open(out_csv, "w", newline="") if out_csv else None
     writer = csv.writer(fcsv) if fcsv else None
@@ -263,7 +264,8 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
             ds = h5.create_dataset("series", shape=(0, len(columns)), maxshape=(None, len(columns)), chunks=True, dtype="f8")
             ds.attrs["units"] = ("s | m (probes) | N/m, N/m, N m/m (tank axes, about the motion centre) | Pa "
                                  "(pressure probes: value, then the largest sub-step value since the last row; "
-                                 "relative to the gas at the roof's centre)")
+                                 "relative to the gas at the roof's centre) | 1 (pressure probes: the largest liquid "
+                                 "fraction of the probe's cell since the last row)")
             for name, arr, unit in (("x_centres", tank.x_c, "m"), ("y_centres", tank.y_c, "m"),
                                     ("probes", np.asarray(probes, float), "m"),
                                     ("pressure_probes", tank.pressure_probes, "m (x, y), tank coordinates")):
@@ -284,15 +286,16 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
         tol = 1e-9 * step
         last = None                  # (t, row values, [volume, kinetic energy]) at the last step's end
         pending = np.full(n_p, -np.inf)      # sub-step peaks of the steps ended since the last row
+        pending_wet = np.zeros(n_p)          # and the largest wetness
         k = 0                        # the next row, at (k + 1) * interval
         for _ in tqdm(range(n_steps), desc="tank", unit="step", disable=not progress):
             t0 = tank.t
             loads = tank.advance(step, motion.at(t0), motion.at(t0 + step))
             vals = list(tank.surface_elevation(probes)) if probes else []
             vals += [loads.force_x, loads.force_y, loads.moment]
-            peak = np.zeros(0)
+            peak = wet = np.zeros(0)
             if n_p:
-                value, peak = tank.take_pressures()
+                value, peak, wet = tank.take_pressures(wetness=True)
                 vals += list(value)
             now = (tank.t, np.array(vals), np.array([tank.liquid_volume(), tank.kinetic_energy()]))
             while k < n_out and (k + 1) * interval <= tank.t + tol:
@@ -300,15 +303,17 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
                 if abs(t_row - tank.t) <= tol or last is None:       # the solver's own state
                     v, extra = now[1], now[2]
                     p_max = np.maximum(np.maximum(pending, peak), v[len(v) - n_p:])
-                    peak = np.full(n_p, -np.inf)                      # given to this row
+                    p_wet = np.maximum(pending_wet, wet)
+                    peak, wet = np.full(n_p, -np.inf), np.zeros(n_p)   # given to this row
                 else:                                                  # between two steps' ends
                     w = (t_row - last[0]) / (tank.t - last[0])
                     v, extra = (1 - w) * last[1] + w * now[1], (1 - w) * last[2] + w * now[2]
                     p_max = np.maximum(pending, v[len(v) - n_p:])
+                    p_wet = pending_wet
                     if k == n_out - 1:                                 # the last row: no next one
-                        p_max = np.maximum(p_max, peak)
-                pending = np.full(n_p, -np.inf)
-                row = [t_row] + list(v) + list(p_max)
+                        p_max, p_wet = np.maximum(p_max, peak), np.maximum(p_wet, wet)
+                pending, pending_wet = np.full(n_p, -np.inf), np.zeros(n_p)
+                row = [t_row] + list(v) + list(p_max) + list(p_wet)
                 rows.append(row)
                 if writer:
                     writer.writerow([f"{x:.9g}" for x in row])
@@ -328,7 +333,7 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
                     snaps.append(tank.vof.c.copy())
                     snap_t.append(tank.t)
                 k += 1
-            pending = np.maximum(pending, peak)
+            pending, pending_wet = np.maximum(pending, peak), np.maximum(pending_wet, wet)
             last = now
     finally:
         if h5:
@@ -342,9 +347,12 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
     if n_p and len(rows):
         from .impacts import impact_statistics
 
-        k = len(columns) - 2 * n_p
-        result["impacts"] = impact_statistics(rows[:, 0], rows[:, k:k + n_p], rows[:, k + n_p:],
-                                              [f"p_{i + 1}" for i in range(n_p)], spec.get("impact_threshold_Pa"))
+        from .impacts import impact_floor
+
+        k = len(columns) - 2 * n_p                    # the peaks, then the wetness
+        result["impacts"] = impact_statistics(rows[:, 0], rows[:, k:k + n_p], [f"p_{i + 1}" for i in range(n_p)],
+                                              spec.get("impact_threshold_Pa"), rows[:, k + n_p:],
+                                              impact_floor(tank.liquid.density, tank.g, tank.height))
     return result
 
 

@@ -1,5 +1,6 @@
 """`hybrid tanks`, `hybrid rao`, `hybrid run` end to end, and their errors."""
 import json
+import re
 from pathlib import Path
 
 import h5py
@@ -119,9 +120,9 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     assert sorted(ms) == [round(0.05 * k, 5) for k in range(8, 17)]
     vof = {float(r[3]): float(r[4]) for r in rows if r[0] == "beam" and r[2] == "TD VOF"}
     # at 56 % the sloshing answers nearly linearly: one run of all frequencies and the regular runs
-    # agree (measured 0.2 % and 0.2 % of the peak at 0.45 and 0.6 rad/s)
+    # agree: within 1 % of the peak (measured 0.2 % and 0.2 % at 0.45 and 0.6 rad/s)
     for w, a in vof.items():
-        assert abs(ms[round(w, 5)] - a) < 0.03 * max(ms.values()), (w, ms[round(w, 5)], a)
+        assert abs(ms[round(w, 5)] - a) < 0.01 * max(ms.values()), (w, ms[round(w, 5)], a)
     fd = {float(r[3]): float(r[4]) for r in rows if r[0] == "beam" and r[2] == "FD linear"}
     td = {float(r[3]): float(r[4]) for r in rows if r[0] == "beam" and r[2] == "TD linear"}
     peak = max(fd.values())
@@ -176,7 +177,9 @@ def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path
     frames; at t = 0, the ship at rest, the wall's foot reads the hydrostatic pressure of the
     filling (and the gas above it) to 1e-6; the GIF has 24 frames a period over the last 3
     periods, in time order; the pressure and extremes figures and 3 PNG frames are written; the
-    record exposes the same pressures and the frames (the Python API)."""
+    probes below the still level (5.8 m) are wet at t = 0, those above dry, and the roof's two
+    stay dry all run: they report no impacts ("never wet"); the record exposes the same
+    pressures and the frames (the Python API)."""
     from PIL import Image
 
     from hybrid.case import load_case
@@ -194,12 +197,16 @@ def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path
                  "--snapshots", "3", "--out", str(out), "--quiet", "--start", "rest"]) == 0
     printed = capsys.readouterr().out
     assert "aft_p1: peak" in printed and "fore_p7: peak" in printed
+    assert re.search(r"aft_p7: peak [^;]*; never wet, no impacts", printed)
     with h5py.File(out) as h:
         names = h.attrs["pressure_probes"].split(",")
         assert names[:2] == ["aft_p1", "aft_p2"] and len(names) == 14
         assert h["pressure"].attrs["units"].startswith("Pa") and h["pressure"].shape == h["pressure_max"].shape
         p0 = h["pressure"][0]
-        assert np.all(h["pressure_max"][1:] >= h["pressure"][1:])
+        wet = h["pressure_wet"][()]
+        np.testing.assert_array_equal(wet[0, [0, 1, 7, 8]], 1.0)
+        np.testing.assert_array_equal(wet[0, [3, 4, 5, 6, 10, 11, 12, 13]], 0.0)
+        assert wet[:, [5, 6, 12, 13]].max() < 0.5
         frames = h["frames/recent"]
         assert frames["c_aft"].shape == (72, 24, 17) and np.all(np.diff(frames["t"][()]) > 0)
         assert "largest_heel" in h["frames"]
@@ -220,7 +227,9 @@ def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path
     setup = Setup.build(load_case(path), 0.18, "vof")
     res = run_regular(setup, 0.58, frames=24, max_duration=40.0)
     t, value, peak = res.pressures["aft_p1"]
-    assert value[0] == pytest.approx(hydro, rel=1e-6) and np.all(peak[1:] >= value[1:])
+    assert value[0] == pytest.approx(hydro, rel=1e-6)
+    roof = {s.name: s for s in res.impacts()}["fore_p6"]
+    assert roof.wet is False and roof.impacts == []
     with h5py.File(out) as h:
         np.testing.assert_allclose(value, h["pressure"][:len(value), 0], rtol=1e-12)
     assert len(res.frames.recent) == 72 and all(f is not None for f in res.frames.largest_pressure)

@@ -46,7 +46,9 @@ def test_run_writes_csv_hdf5_and_plot(tmp_path):
 def test_pressure_probes_in_csv_and_hdf5_read_the_hydrostatic_pressure_at_rest(tmp_path, capsys):
     """A tank held still (sway amplitude 0): the CSV's p_i_Pa and p_i_max_Pa columns and the HDF5
     series read rho g (h - y) + rho_gas g (H - h) in the liquid, the gas's rho_gas g (H - y) above,
-    to 1e-6; the probe positions are in the file with their units; the summary names each probe."""
+    to 1e-6, and so does each row's sub-step peak (nothing moves); the wetness columns are 1 in
+    the liquid, 0 in the gas; the probe positions are in the file with their units; the summary
+    names each probe."""
     case = _quick(tmp_path, **{"amplitude = 0.005": "amplitude = 0.0",
                                "probes = [-0.45, 0.45]   # m": "probes = [-0.45, 0.45]\n"
                                "pressure_probes = [[-0.5, 0.0], [0.5, 0.2], [0.1, 0.1], [-0.5, 0.6]]"})
@@ -57,14 +59,16 @@ def test_pressure_probes_in_csv_and_hdf5_read_the_hydrostatic_pressure_at_rest(t
     with open(out_csv) as f:
         rows = list(csv.reader(f))
     header = rows[0]
-    assert header[6:] == [f"p_{i}_Pa" for i in range(1, 5)] + [f"p_{i}_max_Pa" for i in range(1, 5)]
+    assert header[6:] == ([f"p_{i}_Pa" for i in range(1, 5)] + [f"p_{i}_max_Pa" for i in range(1, 5)]
+                          + [f"p_{i}_wet" for i in range(1, 5)])
     data = np.array(rows[1:], float)
     ys = np.array([0.0, 0.2, 0.1, 0.6])
     exact = np.where(ys < 0.35, 1000.0 * 9.81 * (0.35 - ys) + 1.0 * 9.81 * 0.35, 1.0 * 9.81 * (0.7 - ys))
     assert np.all(np.abs(data[:, 6:10] - exact) <= 1e-6 * exact)
-    assert np.all(data[:, 10:] >= data[:, 6:10])
+    assert np.all(np.abs(data[:, 10:14] - exact) <= 1e-6 * exact)
+    np.testing.assert_array_equal(data[:, 14:], np.tile([1.0, 1.0, 1.0, 0.0], (50, 1)))
     with h5py.File(out) as h:
-        assert h["series"].shape == (50, 14)
+        assert h["series"].shape == (50, 18)
         np.testing.assert_allclose(h["pressure_probes"][()], [[-0.5, 0.0], [0.5, 0.2], [0.1, 0.1], [-0.5, 0.6]])
         assert "tank coordinates" in h["pressure_probes"].attrs["units"]
     assert (tmp_path / "run.png").exists()

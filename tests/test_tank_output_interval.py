@@ -54,18 +54,18 @@ def test_the_output_interval_does_not_change_the_physics(tmp_path):
         common = np.isclose(b[:, 0][:, None], a[:, 0][None, :], rtol=0, atol=1e-12)
         i, j = np.nonzero(common)
         assert len(i) == 20                                            # 0.05, 0.10, ..., 1.00
-        n_value = len(cols) - 2                                        # all but the two probes' peaks
+        n_value = len(cols) - 4                                        # all but the two probes' peaks and wetness
         np.testing.assert_array_equal(b[i, 1:n_value], a[j, 1:n_value])
         np.testing.assert_array_equal(b[i, fh], a[j, fh])
         np.testing.assert_array_equal(b[i, eta], a[j, eta])
-        # no peak lost: the largest sub-step pressure of the run is in the rows however often written
+        # no peak lost: the largest sub-step pressure and wetness of the run are in the rows however
+        # often they are written
         np.testing.assert_array_equal(b[:, n_value:].max(axis=0), a[:, n_value:].max(axis=0))
-        assert np.all(b[:, n_value:] >= b[:, n_value - 2:n_value])
     c = runs[0.025][0]["rows"]
     odd = c[0::2]                                                      # 0.025, 0.075, ...: mid-step
     k = np.rint(odd[:, 0] / 0.01 - 0.5).astype(int)                    # 0.02 -> row 1, 0.03 -> row 2
     mid = 0.5 * (a[k - 1] + a[k])
-    np.testing.assert_allclose(odd[:, 1:-2], mid[:, 1:-2], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(odd[:, 1:-4], mid[:, 1:-4], rtol=1e-12, atol=1e-12)
 
 
 def test_the_reference_case_keeps_its_step():

@@ -112,6 +112,11 @@ class Tank:
         self.walls = walls
         self.moment_centre = tuple(moment_centre)
         self.pressure_probes = self._probe_points(pressure_probes)
+        # the cell holding each probe (a wall or roof probe: the cell beside it), whose liquid
+        # fraction says whether the probe is wet
+        pp = self.pressure_probes
+        self._probe_i = np.clip(((pp[:, 0] + 0.5 * self.breadth) / self.dx).astype(int), 0, n0 - 1)
+        self._probe_j = np.clip((pp[:, 1] / self.dy).astype(int), 0, n1 - 1)
         self.x_c = -0.5 * self.breadth + (np.arange(n0) + 0.5) * self.dx
         self.y_c = (np.arange(n1) + 0.5) * self.dy
         self.x_f = -0.5 * self.breadth + np.arange(n0 + 1) * self.dx
@@ -328,6 +333,7 @@ class Tank:
                 # each sub-step's, at its middle as the loads: a peak between two rows is kept
                 vals = self.pressure_at(self.pressure_probes)
                 np.maximum(self._p_peak, vals, out=self._p_peak)
+                np.maximum(self._p_wet, self.probe_wetness(), out=self._p_wet)
                 self._p_history = (self._p_history + [(self.t - 0.5 * h, vals)])[-2:]
         return _extrapolate(history, end)
 
@@ -379,7 +385,15 @@ class Tank:
 
     def _reset_pressure_history(self):
         self._p_history = []                 # (time, values) of the last two sub-steps' probe pressures
+        self._reset_pressure_peaks()
+
+    def _reset_pressure_peaks(self):
         self._p_peak = np.full(len(self.pressure_probes), -np.inf)
+        self._p_wet = np.zeros(len(self.pressure_probes))
+
+    def probe_wetness(self):
+        """The liquid volume fraction of each pressure probe's cell, now."""
+        return self.vof.c[self._probe_i, self._probe_j]
 
     def pressure_at(self, points):
         """The pressure (Pa) at points (m, 2) in tank coordinates, relative to the gas at the roof's
@@ -392,10 +406,11 @@ class Tank:
                         self.liquid.density, gx, gy, m.phi_dot, m.phi_ddot, 0.0, self.height, pts, out)
         return out
 
-    def take_pressures(self):
+    def take_pressures(self, wetness=False):
         """(value, peak) at the pressure probes (Pa): the value at the end of the last advance()
         (extrapolated from the last two sub-steps, as the loads), and the largest value of any
-        sub-step since the last call, which this call starts again."""
+        sub-step since the last call, which this call starts again. wetness: (value, peak, wet),
+        wet the largest liquid fraction of each probe's cell over the same sub-steps."""
         hist = self._p_history
         if not hist:
             value = self.pressure_at(self.pressure_probes)
@@ -405,8 +420,9 @@ class Tank:
             (t0, v0), (t1, v1) = hist
             value = v1 + (self.t - t1) / (t1 - t0) * (v1 - v0)
         peak = np.maximum(self._p_peak, value)
-        self._p_peak = np.full(len(self.pressure_probes), -np.inf)
-        return value, peak
+        wet = np.maximum(self._p_wet, self.probe_wetness())
+        self._reset_pressure_peaks()
+        return (value, peak, wet) if wetness else (value, peak)
 
     # ------------------------------------------------------------ outputs
 

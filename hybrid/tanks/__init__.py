@@ -11,8 +11,9 @@ interface as a Protocol; TankBase gives the name and the sub-step count):
           state s0 to s1 (hybrid.ship.ShipState);
   frequency_matrix(w) -> (6, 6) complex T(w) (load -T x), for the models that have one;
   probes() -> dict of named scalars to record (free-surface elevations at the walls, m);
-  pressure_names, pressures() -> (value, peak) Pa at the tank's pressure probes (VOF sections
-          only: the others have none);
+  pressure_names, pressures() -> (value Pa, peak Pa, wet) at the tank's pressure probes (VOF
+          sections only: the others have none), wet the largest liquid fraction of each probe's
+          cell since the last call; impact_floor_Pa: hybrid.impacts.impact_floor of the tank;
   start_periodic(w, x): before the first step, put the liquid on its linear steady response to
           the ship's harmonic motion Re(x exp(i w t)) (x (6,) complex), for runs that start on
           the frequency-domain solution instead of from rest.
@@ -131,7 +132,14 @@ class TankBase:
     pressure_names = ()
 
     def pressures(self):
-        return np.zeros(0), np.zeros(0)
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+
+    @property
+    def impact_floor_Pa(self):
+        from ..impacts import impact_floor
+
+        s = self.geometry.spec
+        return impact_floor(s.liquid_density, getattr(self, "g", 9.81), s.height)
 
     @property
     def name(self):

@@ -95,8 +95,8 @@ class VofTank(TankBase):
         return [f"p{i + 1}" for i in range(len(self.tank.pressure_probes))]
 
     def pressures(self):
-        """(value, peak) Pa at the section's pressure probes (vof2d.Tank.take_pressures)."""
-        return self.tank.take_pressures()
+        """(value Pa, peak Pa, wet) at the section's pressure probes (vof2d.Tank.take_pressures)."""
+        return self.tank.take_pressures(wetness=True)
 
     def probes(self):
         L = self.tank.breadth
