@@ -22,6 +22,16 @@ CASE = HERE.parent / "cases" / "tabri_collision.toml"
 DECREMENTS = (0.0, 0.3, 0.6, 1.0, 2.0)
 
 
+# the inputs chosen to match a measured figure: listed as such, never under "what agrees"
+CALIBRATED = [
+    "## Inputs chosen to match (calibrated, not validated by what they match)", "",
+    "- The bulb's tip radius (8.0 mm): chosen so that dry N1-V7's first force peak lasts 0.100 s.",
+    "- `log_decrement_fit` (cases/tabri_collision.toml): our own fit to the decrements of the VOF sections",
+    "  stopped as in each wet test (`hybrid collide --fit-decrement`), not to the paper's Fig. 11,",
+    "  whose values are not in the text: the linear tanks' damping is calibrated on the VOF tanks.",
+    "- The hull's damping (cross-flow drag C_D = 1.0), the tanks' height (0.15 m) and breadth: chosen",
+    "  (cases/README.md says from what).", ""]
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default="results/collision_report")
@@ -71,12 +81,12 @@ def main():
     by = {(r["test"], r["tank_model"]): r for r in rows}
     dv = [by[(t.name, "vof")]["E_D_J"] / by[(t.name, "linear")]["E_D_J"] - 1 for t in case.tests if t.wet]
     phases = results[("S1-V7", "vof")].contact_intervals()
-    lines += ["", "## What agrees and what does not", "",
+    lines += [""] + CALIBRATED + ["## What agrees and what does not", "",
               f"- Dry tests: E_D/E_K0 is {100 * (min(rel) - 1):.1f} to {100 * (max(rel) - 1):.1f} % off Minorsky's eq. (1)",
               "  (about half the elastic rebound of the foam, half the struck ship's roll and the striking",
               "  ship's pitch and heave; with the contact at both centres' height and a stiff unloading the",
               "  model gives eq. (1) to 1e-4, a test). First force peak "
-              f"{min(dur):.3f}-{max(dur):.3f} s (N1-V7's calibrated to 0.100 s).",
+              f"{min(dur):.3f}-{max(dur):.3f} s (N1-V7's 0.100 s is the bulb's calibration target, not a result).",
               f"- Wet against dry: {min(ratios['linear']):.3f}-{max(ratios['linear']):.3f} with the mass-spring tanks, "
               f"{min(ratios['vof']):.3f}-{max(ratios['vof']):.3f} with the VOF",
               "  sections: the paper's \"about 80 %\" at 37 and 47 % water (S1, S2); 90 % at S4's 21 %.",

@@ -187,6 +187,16 @@ def grid_study_section(case):
     return "\n".join(lines)
 
 
+def _commit():
+    import subprocess
+
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                              check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--full", action="store_true", help="hybrid compare on the production grids")
@@ -199,7 +209,9 @@ def main():
 
     FIG.mkdir(parents=True, exist_ok=True)
     case = load_case(ROOT / "cases" / "fpso.toml")
+    bem_cached = case.bem_path.exists()
     db, _, _ = bem_database(case)
+    runs_before = set((ROOT / "results").glob("**/runs/*.json"))
     t0 = time.time()
     rad_lines, _ = radiation_section(case, db)
     vof_lines = vof_section()
@@ -238,6 +250,11 @@ def main():
     figs = "\n".join(f"![{Path(p).stem}](figures/{Path(p).name})" for p in pngs)
     text = text.replace("{{COMPARE_FIGURES}}", figs)
     text = text.replace("{{WALL}}", f"{time.time() - t0:.0f}").replace("{{JOBS}}", str(a.jobs))
+    runs_after = set((ROOT / "results").glob("**/runs/*.json"))
+    made = len(runs_after - runs_before)
+    bem = "the BEM database read from its cache" if bem_cached else "the BEM database computed"
+    text = text.replace("{{REUSED}}", f"{bem}, {made} runs made and {len(runs_after & runs_before)} of those on disk "
+                                      f"read back, at commit {_commit()}")
     (DOCS / "validation.md").write_text(text)
     print(DOCS / "validation.md")
 

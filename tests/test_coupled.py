@@ -143,7 +143,8 @@ def test_roll_free_decay_period_and_energy(coarse_fpso):
 @pytest.mark.parametrize("fill", [0.18, 0.56])
 def test_vof_tanks_stable_and_close_to_linear_at_small_amplitude(coarse_fpso, fill):
     """Coupled VOF sections (48 x 34 cells, about 1 m) in 0.1 m beam waves: 30 roll periods
-    without blow-up, and the roll amplitude within 10 % of the linear tanks' at 0.4 and 0.9 rad/s.
+    without blow-up, and the roll amplitude within 3 % of the linear tanks' at 0.4 and 0.9 rad/s
+    (measured -1.1 and -0.45 % at 18 %, +0.44 and -2.25 % at 56 %).
     The linear tanks carry no modal damping here: the VOF section's own free decay on this grid
     gives a damping ratio of |zeta| < 1e-3 (the physical one at 47 m scale is ~1e-4)."""
     case, db = coarse_fpso
@@ -167,7 +168,7 @@ def test_vof_tanks_stable_and_close_to_linear_at_small_amplitude(coarse_fpso, fi
                 assert cost["vof_substeps"] == sum(tk.tank.steps for tk in run.tanks) >= len(h["t"]) - 1
             else:
                 assert "vof_substeps" not in cost
-        assert abs(result["vof"] / result["linear"] - 1.0) < 0.10, (fill, w, result)
+        assert abs(result["vof"] / result["linear"] - 1.0) < 0.03, (fill, w, result)
 
 
 def test_liquid_given_apart_is_added_as_cargo(coarse_fpso):

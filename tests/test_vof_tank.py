@@ -248,9 +248,14 @@ def test_forced_sway_against_linear_theory(n, ratio):
         assert abs(force) == pytest.approx(abs(lin["force"]), rel=0.03)
         assert abs(np.degrees(np.angle(force / lin["force"]))) < 3.0
     else:
-        # above resonance the force is the small difference of the inertia and sloshing forces
-        # (0.6 N of 39 N): it is checked against the inertia scale, to 1 %
-        assert abs(force - lin["force"]) < 0.01 * inertia
+        # above resonance the net force is the small difference of the liquid's inertia force
+        # (38.8 N) and the sloshing force: linear theory 0.593 N, the tank 0.301 / 0.357 / 0.386 N
+        # on 50 / 100 / 200 cells (converging at about first order towards roughly 0.42 N: 30 %
+        # below linear theory, a difference of 0.45 % of the inertia force whose cause is not
+        # known). Asserted: the difference on 100 cells within 0.7 % of the inertia force
+        # (measured 0.62 %) and its sign (the tank's net force smaller)
+        assert abs(force - lin["force"]) < 0.007 * inertia
+        assert abs(force) < abs(lin["force"])
 
 
 def test_static_roll_moment_has_the_free_surface_term():

@@ -59,12 +59,13 @@ def forced_response(n, ratio, motion_of, amp, b=1.0, h=0.35, height=0.7, periods
     return harmonic_fit(ts[sel], eta[sel], w, (w1, w3)), harmonic_fit(ts[sel], fx[sel], w, (w1, w3)), w
 
 
-def periodic_sway(n, ratio, probes, amp=0.001, b=1.0, h=0.35, height=0.7, periods=5, per_period=24, take_every=1):
+def periodic_sway(n, ratio, probes, amp=0.001, b=1.0, h=0.35, height=0.7, periods=5, per_period=24, take_every=1,
+                  start="linear"):
     """Sway amp sin(w t) at ratio w1 of a b x height tank with h of water, n x (height / b) n cells,
-    started on the linear solution (vof2d.linear.start_on_linear_response), with pressure probes:
-    (ts, values, peaks, loads (F_x, F_y, M) per row, w, w1). take_every k: the probes are read
-    (take_pressures) every k-th step only; the other rows hold their last sub-step's pressure
-    (pressure_at) and a NaN peak."""
+    started on the linear solution (vof2d.linear.start_on_linear_response) or, start="rest", with
+    the liquid at rest in the tank, with pressure probes: (ts, values, peaks, loads (F_x, F_y, M)
+    per row, w, w1). take_every k: the probes are read (take_pressures) every k-th step only; the
+    other rows hold their last sub-step's pressure (pressure_at) and a NaN peak."""
     w1 = math.sqrt(odd_modes(b, h).omega2[0])
     w = ratio * w1
 
@@ -72,7 +73,10 @@ def periodic_sway(n, ratio, probes, amp=0.001, b=1.0, h=0.35, height=0.7, period
         return TankMotion(a_origin=(-amp * w**2 * math.sin(w * tt), 0.0))
 
     t = Tank(b, height, h, (n, round(height / b * n)), initial_motion=motion(0.0), pressure_probes=probes)
-    start_on_linear_response(t, w, 1j * amp * w**2, 0.0, motion(0.0))
+    if start == "linear":
+        start_on_linear_response(t, w, 1j * amp * w**2, 0.0, motion(0.0))
+    elif start != "rest":
+        raise ValueError(f"start must be 'linear' or 'rest', got {start!r}")
     dt = 2 * math.pi / w / per_period
     ts, values, peaks, loads = [], [], [], []
     for k in range(periods * per_period):
