@@ -36,7 +36,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).parent))
 from flagship_sweep import MAX_DURATION, _roll_deg  # noqa: E402
 
-from hybrid.grid_convergence import grid_errors, point_error, richardson  # noqa: E402
+from hybrid.grid_convergence import coarsest_qualifying, grid_errors, margin, richardson  # noqa: E402
 from hybrid.sweep import RunSpec, SweepError, done, run_sweep  # noqa: E402
 
 ROOT = Path(__file__).parents[1]
@@ -51,11 +51,21 @@ TIME_CHECK = (((0.56, 0.81), (0.18, 0.60)), (96, 68), (None, 0.05, 0.025, 0.0125
 PEAK_TOL = 0.02                 # of the converged estimate
 TROUGH_TOL = 0.02               # deg/m
 FORCED = (0.18, 0.57, 30)       # filling, rad/s, periods
+# where the three grids up to 192 x 136 did not give an estimate (18 %: observed orders 0.44 and
+# out of range), the reference runs go one grid further (held sub-step: a refinement in space)
+REFINED = {(0.18, 0.51): (384, 272), (0.18, 0.60): (384, 272)}
 
 
 def grid(s):
     n0, n1 = (int(v) for v in s.lower().split("x"))
     return n0, n1
+
+
+def point(s):
+    fill, omega = (float(v) for v in s.split(":"))
+    if not any(fill == f and any(omega == w for w, _ in pts) for f, pts in POINTS.items()):
+        raise argparse.ArgumentTypeError(f"{s} is not a point of the study ({', '.join(f'{f}:{w}' for f, pts in POINTS.items() for w, _ in pts)})")
+    return fill, omega
 
 
 def coupled_spec(omega, fill, cells, max_substep=None):
@@ -67,17 +77,34 @@ def coupled_specs(grids, max_substep=None):
     return [coupled_spec(w, fill, g, max_substep) for g in grids for fill, pts in POINTS.items() for w, _ in pts]
 
 
+def refined_specs():
+    """The reference runs one grid finer where REFINED says."""
+    return [coupled_spec(w, fill, g, HELD_SUBSTEP) for (fill, w), g in REFINED.items()]
+
+
+def study_grids(grids, max_substep):
+    """The grids of the table: the study's, and for the reference runs the REFINED ones too."""
+    extra = sorted({g for g in REFINED.values() if g not in grids}) if max_substep == HELD_SUBSTEP else []
+    return list(grids) + extra
+
+
 def time_check_specs():
     pts, cells, caps = TIME_CHECK
     return [coupled_spec(w, fill, cells, cap) for fill, w in pts for cap in caps]
 
 
-def all_specs(grids):
+def all_specs(grids, only=None, held_only=False):
     """Every coupled run of the study: each grid as the runs go by default (the sub-step set by the
     CFL and body-force limits alone), each grid with the sub-step held to HELD_SUBSTEP (the
-    reference: a refinement in space alone), and the time-step check."""
+    reference: a refinement in space alone), and the time-step check. only: a set of (fill,
+    omega) to run, the rest left alone; held_only: the reference runs alone."""
     seen, out = set(), []
-    for s in coupled_specs(grids) + coupled_specs(grids, HELD_SUBSTEP) + time_check_specs():
+    specs = coupled_specs(grids, HELD_SUBSTEP) if held_only else (
+        coupled_specs(grids) + coupled_specs(grids, HELD_SUBSTEP) + time_check_specs())
+    specs += [s for s in refined_specs() if tuple(s.vof_cells) not in [tuple(g) for g in grids]]
+    if only is not None:
+        specs = [s for s in specs if (s.fill, s.omega) in only]
+    for s in specs:
         if s not in seen:
             seen.add(s)
             out.append(s)
@@ -150,45 +177,66 @@ def study(values, grids, tol):
 
 
 def coupled_table(grids, run_dir, case_path, max_substep=None):
-    """Rows (fill, omega, kind, per-grid roll deg/m and settled flags, Richardson) of what is on disk."""
+    """Rows (fill, omega, kind, per-grid roll deg/m, settled flags and bands, Richardson) of what is
+    on disk; the band of a run that did not settle is its last window change times its roll
+    (deg/m), 0 for a settled one."""
     rows = []
     for fill, pts in POINTS.items():
         for w, kind in pts:
-            vals, settled = [], []
+            vals, settled, bands = [], [], []
             for g in grids:
                 r = done(run_dir, coupled_spec(w, fill, g, max_substep), case_path)
                 vals.append(None if r is None else float(_roll_deg(r)))
                 settled.append(None if r is None else bool(r.settled))
+                bands.append(0.0 if r is None or r.settled else
+                             float(_roll_deg(r)) * (r.change if math.isfinite(r.change) else 1.0))
             # the runs settle to 1 % of the roll window to window: differences below that are noise
             floor = 0.01 * max((v for v in vals if v is not None), default=0.0)
-            rows.append((fill, w, kind, vals, settled, study(vals, grids, floor)))
+            rows.append((fill, w, kind, vals, settled, bands, study(vals, grids, floor)))
     return rows
 
 
-def within(kind, value, est):
-    tol = {"peak": PEAK_TOL, "trough": TROUGH_TOL}.get(kind)
-    return tol is None or point_error(kind, value, est) <= tol
+def summary_table(stored, grids, key, run_dir=None, case_path=None, max_substep=None):
+    """Rows as coupled_table's from a stored summary's values (key: "roll_deg_per_m" or
+    "roll_held_deg_per_m"), a grid it lacks read from run_dir where it is there. The summary keeps
+    no window change, so an unsettled run's band is unknown there: counted as 0 (the table marks
+    such runs with *, and the study run again counts it); nor the held runs' settled flags."""
+    by = {(pt["fill"], pt["omega_rad_s"]): pt for pt in stored["points"]}
+    rows = []
+    for fill, pts in POINTS.items():
+        for w, kind in pts:
+            pt = by.get((fill, w), {})
+            vals, settled, bands = [], [], []
+            for g in grids:
+                name = f"{g[0]}x{g[1]}"
+                # the summary stores the settled flags of the default runs only
+                v = pt.get(key, {}).get(name)
+                ok = pt.get("settled", {}).get(name) if key == "roll_deg_per_m" else True
+                b = 0.0
+                if v is None and run_dir is not None:
+                    r = done(run_dir, coupled_spec(w, fill, g, max_substep), case_path)
+                    if r is not None:
+                        v, ok = float(_roll_deg(r)), bool(r.settled)
+                        b = 0.0 if r.settled else v * (r.change if math.isfinite(r.change) else 1.0)
+                vals.append(v)
+                settled.append(ok if v is not None else None)
+                bands.append(b)
+            floor = 0.01 * max((v for v in vals if v is not None), default=0.0)
+            rows.append((fill, w, kind, vals, settled, bands, study(vals, grids, floor)))
+    return rows
 
 
 def default_grid(rows, grids):
-    """The coarsest grid whose every peak and trough is within the tolerances of the converged
-    estimate (None where a row has no estimate)."""
-    for gi, g in enumerate(grids):
-        ok = True
-        for fill, w, kind, vals, settled, est in rows:
-            if kind == "between":
-                continue
-            if est is None or vals[gi] is None or not within(kind, vals[gi], est.extrapolated):
-                ok = False
-                break
-        if ok:
-            return g
-    return None
+    """The coarsest grid that qualifies at every point, peaks, troughs and between
+    (hybrid.grid_convergence.qualifies: its error, the estimate's uncertainty and an unsettled
+    run's band counted); None where none does or a point has no estimate."""
+    return coarsest_qualifying([(kind, vals, bands, est) for _, _, kind, vals, _, bands, est in rows], grids,
+                               PEAK_TOL, TROUGH_TOL)
 
 
 def with_estimates(rows, ref):
     """rows with the estimates of ref (the same points, another set of runs)."""
-    return [r[:5] + (e[5],) for r, e in zip(rows, ref)]
+    return [r[:6] + (e[6],) for r, e in zip(rows, ref)]
 
 
 def time_check_table(run_dir, case_path):
@@ -212,13 +260,13 @@ def time_check_table(run_dir, case_path):
     return "\n".join(out) + "\n"
 
 
-def markdown(rows, forced, grids, chosen, costs, held=None, timing=None):
+def markdown(rows, forced, grids, chosen, costs, held=None, timing=None, held_grids=None):
     """The study as markdown. rows: the runs as they go by default, with the estimates of `held`
     (the same points with the sub-step held to HELD_SUBSTEP: their table comes first) where given."""
     out = []
     if held is not None:
         out += [f"Sub-step held to at most {HELD_SUBSTEP:g} s (a refinement in space alone: the reference):", ""]
-        out += table(held, grids)
+        out += table(held, held_grids or grids)
         out += ["", "As the runs go by default (the sub-step set by the CFL and body-force limits alone, up to the "
                 "0.1 s coupling step; the order and converged value are those of the held runs above):", ""]
     out += table(rows, grids)
@@ -227,24 +275,28 @@ def markdown(rows, forced, grids, chosen, costs, held=None, timing=None):
 
 def table(rows, grids):
     names = [f"{g[0]} x {g[1]}" for g in grids]
-    out = ["| fill | omega (rad/s) | where | " + " | ".join(names) + " | order | converged (GCI) | "
-           + " | ".join(f"error {n}" for n in names) + " |",
+    out = ["| fill | omega (rad/s) | where | " + " | ".join(names) + " | order | converged (+- uncertainty) | "
+           + " | ".join(f"error {n} (with uncertainty, band)" for n in names) + " |",
            "|---|---|---|" + "---:|" * (2 * len(grids) + 2)]
-    for fill, w, kind, vals, settled, est in rows:
+    for fill, w, kind, vals, settled, bands, est in rows:
         cells = [("-" if v is None else f"{v:.3f}" + ("" if s else "*")) for v, s in zip(vals, settled)]
         if est is None:
             tail = ["-", "-"] + ["-"] * len(grids)
+        elif not est.determined:
+            tail = [f"{est.order:.2f}", "not determined"] + ["-"] * len(grids)
         else:
             order = f"{est.order:.2f}" if math.isfinite(est.order) else est.kind
             errs = []
-            for v in vals:
+            for v, b in zip(vals, bands):
                 if v is None:
                     errs.append("-")
                 elif kind == "trough":
-                    errs.append(f"{v - est.extrapolated:+.3f} deg/m")
+                    errs.append(f"{v - est.extrapolated:+.3f} ({margin(kind, v, est, b):.3f}) deg/m")
                 else:
-                    errs.append(f"{100 * (v - est.extrapolated) / est.extrapolated:+.1f} %")
-            tail = [order, f"{est.extrapolated:.3f} (+-{est.uncertainty:.3f})"] + errs
+                    errs.append(f"{100 * (v - est.extrapolated) / est.extrapolated:+.1f} "
+                                f"({100 * margin(kind, v, est, b):.1f}) %")
+            kind_note = "" if est.kind == "monotone" else f", {est.kind}"
+            tail = [order, f"{est.extrapolated:.3f} (+-{est.uncertainty:.3f}{kind_note})"] + errs
         out.append(f"| {100 * fill:.0f} % | {w:.2f} | {kind} | " + " | ".join(cells + tail) + " |")
     return out
 
@@ -253,8 +305,12 @@ def finish(out, rows, forced, grids, chosen, costs, timing):
     names = [f"{g[0]} x {g[1]}" for g in grids]
     out.append("")
     out.append("Roll RAO in deg/m, 1 m beam waves; * a run that had not settled to 1 % in 800 s (its last "
-               "window). Order and converged value from the three finest grids (Richardson; GCI with "
-               "factor 1.25 where the observed order is in [0.5, 4], else the first order with factor 3).")
+               "window; its band, the last window change times its roll, is counted in its margin). Order "
+               "and converged value from the three finest grids that have the point (Richardson with the "
+               "GCI, factor 1.25, where the observed order is in [0.5, 4]; oscillatory: the middle of the "
+               "three grids' range +- half of it; another order: not determined, no estimate). In brackets "
+               "after each error: the margin, |error| + the estimate's uncertainty + the band, which a grid "
+               "must keep within 2 % (peaks, between) or 0.02 deg/m (troughs) at every point to qualify.")
     if forced:
         out += ["", "Forced motion, one section (aft tank, 18 %, the ship's frequency-domain motion at 0.57 rad/s, "
                 "no coupling):", "",
@@ -268,37 +324,41 @@ def finish(out, rows, forced, grids, chosen, costs, timing):
             cells = ["-" if v is None else f"{v:.4g}" for v in vals]
             tail = ["-", "-"] if est is None else [
                 f"{est.order:.2f}" if math.isfinite(est.order) else est.kind,
-                f"{est.extrapolated:.4g} (+-{est.uncertainty:.2g})"]
+                "not determined" if not est.determined else
+                f"{est.extrapolated:.4g} (+-{est.uncertainty:.2g}{'' if est.kind == 'monotone' else ', ' + est.kind})"]
             out.append(f"| {label} | " + " | ".join(cells + tail) + " |")
     if timing:
         out += ["", "Time-step check: the sub-step held to ever smaller caps at the points where the grids "
                 "disagree most:", "", timing]
     out.append("")
     for label, cost in costs:
-        for g, (n, cpu, sim) in zip(names, cost):
+        for g, n, cpu, sim in cost:
             if n:
-                out.append(f"- {g}{label}: {n} coupled runs, {sim:.0f} s simulated, {cpu:.0f} s of CPU "
+                out.append(f"- {g[0]} x {g[1]}{label}: {n} coupled runs, {sim:.0f} s simulated, {cpu:.0f} s of CPU "
                            f"({cpu / max(sim, 1e-9):.3f} s per simulated s)")
     out.append("")
-    out.append("Default grid (coarsest whose runs as they go by default have every peak within 2 % and every "
-               "trough within 0.02 deg/m of the converged estimate): "
-               f"{'not determined' if chosen is None else f'{chosen[0]} x {chosen[1]}'}")
+    out.append("Default grid (the coarsest whose runs as they go by default keep their margin within 2 % at "
+               "every peak and between point and within 0.02 deg/m at every trough): "
+               f"{'none qualifies' if chosen is None else f'{chosen[0]} x {chosen[1]}'}")
     return "\n".join(out) + "\n"
 
 
-def summary(rows, grids, chosen, md, held=None):
+def summary(rows, grids, chosen, md, held=None, held_grids=None):
     """The study as data: per point the roll on each grid and the converged estimate; per grid its
     largest peak and trough errors; md: the tables as markdown (docs/make_validation.py puts them
     in docs/validation.md)."""
     points = []
-    for i, (fill, w, kind, vals, settled, est) in enumerate(rows):
+    for i, (fill, w, kind, vals, settled, bands, est) in enumerate(rows):
+        determined = est is not None and est.determined
         points.append({"fill": fill, "omega_rad_s": w, "kind": kind,
                        "roll_deg_per_m": {f"{g[0]}x{g[1]}": v for g, v in zip(grids, vals) if v is not None},
                        "settled": {f"{g[0]}x{g[1]}": s for g, s in zip(grids, settled) if s is not None},
                        "roll_held_deg_per_m": {} if held is None else {
-                           f"{g[0]}x{g[1]}": v for g, v in zip(grids, held[i][3]) if v is not None},
-                       "converged_deg_per_m": None if est is None else est.extrapolated,
-                       "uncertainty_deg_per_m": None if est is None else est.uncertainty,
+                           f"{g[0]}x{g[1]}": v for g, v in zip(held_grids, held[i][3]) if v is not None},
+                       "converged_deg_per_m": est.extrapolated if determined else None,
+                       "uncertainty_deg_per_m": est.uncertainty if determined else None,
+                       "margin": {f"{g[0]}x{g[1]}": margin(kind, v, est, b) if determined else None
+                                  for g, v, b in zip(grids, vals, bands) if v is not None},
                        "observed_order": None if est is None or not math.isfinite(est.order) else est.order,
                        "convergence": None if est is None else est.kind})
     errors = {}
@@ -308,18 +368,20 @@ def summary(rows, grids, chosen, md, held=None):
     return {"what": "roll RAO of the FPSO's VOF sections in 1 m beam waves against the grid "
                     "(benchmarks/grid_convergence.py)",
             "grids": [list(g) for g in grids], "held_substep_s": None if held is None else HELD_SUBSTEP,
+            "held_grids": [list(g) for g in (held_grids or grids)],
             "peak_tolerance": PEAK_TOL, "trough_tolerance_deg_per_m": TROUGH_TOL,
             "default": None if chosen is None else list(chosen), "points": points, "errors": errors,
             "markdown": md}
 
 
-def plot(png, rows, grids, held=None):
+def plot(png, rows, grids, held=None, held_grids=None):
     from hybrid.plots import plt
 
     fig, axes = plt.subplots(1, len(POINTS), figsize=(4.4 * len(POINTS), 3.6))
     h = np.array([1.0 / g[0] for g in grids])
+    hh_held = np.array([1.0 / g[0] for g in (held_grids or grids)])
     for ax, fill in zip(axes, POINTS):
-        for i, (f, w, kind, vals, settled, est) in enumerate([r for r in rows if r[0] == fill]):
+        for i, (f, w, kind, vals, settled, _, est) in enumerate([r for r in rows if r[0] == fill]):
             pts = [(hh, v, s) for hh, v, s in zip(h, vals, settled) if v is not None]
             if not pts:
                 continue
@@ -329,9 +391,9 @@ def plot(png, rows, grids, held=None):
             for hh, v, s in pts:
                 ax.plot(hh, v, "o", ms=5, color=colour, mfc=colour if s else "none")
             if held is not None:
-                hv = [(hh, v) for hh, v in zip(h, held[[r[:2] for r in held].index((f, w))][3]) if v is not None]
+                hv = [(hh, v) for hh, v in zip(hh_held, held[[r[:2] for r in held].index((f, w))][3]) if v is not None]
                 ax.plot([p[0] for p in hv], [p[1] for p in hv], "x--", lw=0.8, ms=5, color=colour)
-            if est is not None:
+            if est is not None and est.determined:
                 ax.errorbar([0.0], [est.extrapolated], yerr=[est.uncertainty], fmt="s", ms=4, color=line.get_color(),
                             capsize=3)
         ax.set_xlim(left=-0.003)
@@ -359,9 +421,37 @@ def main():
     p.add_argument("--md", help="write the tables as markdown to this file")
     p.add_argument("--plot", help="write this PNG")
     p.add_argument("--summary", nargs="?", const="", help="write the study as JSON (default: next to the case)")
+    p.add_argument("--only", type=point, nargs="+", help="run only these points, FILL:OMEGA (e.g. 0.18:0.60)")
+    p.add_argument("--held-only", action="store_true", help="run only the reference (sub-step held) runs")
+    p.add_argument("--from-summary", metavar="JSON",
+                   help="judge the grids of a stored study (its values; a grid it lacks from --out's runs) by "
+                        "today's rule, and print the tables; runs nothing")
     a = p.parse_args()
     grids = a.grids
     run_dir = Path(a.out) / "runs"
+    if a.from_summary:
+        stored = json.loads(Path(a.from_summary).read_text())
+        held_grids = study_grids(grids, HELD_SUBSTEP)
+        held = summary_table(stored, held_grids, "roll_held_deg_per_m", run_dir, a.case, HELD_SUBSTEP)
+        rows = with_estimates(summary_table(stored, grids, "roll_deg_per_m"), held)
+        chosen = default_grid(rows, grids)
+        print(f"{a.from_summary}'s values judged by today's rule (unsettled runs' bands not stored: counted as 0; "
+              f"a grid not in it read from {run_dir}):\n")
+        md = markdown(rows, None, grids, chosen, [], held, None, held_grids)
+        print(md)
+        if a.summary is not None:           # the same study, judged again: its values kept, its verdict today's
+            from hybrid.case import load_case
+
+            path = Path(a.summary) if a.summary else load_case(a.case).grid_study_path
+            out = summary(rows, grids, chosen, md, held, held_grids)
+            out["judged_from"] = f"{Path(a.from_summary).name} (stored values; unsettled runs' bands not stored)"
+            path.write_text(json.dumps(out, indent=1) + "\n")
+            print(path)
+        for fill in POINTS:
+            mine = [(kind, vals, bands, est) for f, _, kind, vals, _, bands, est in rows if f == fill]
+            g = coarsest_qualifying(mine, grids, PEAK_TOL, TROUGH_TOL)
+            print(f"{100 * fill:.0f} %: {'no grid qualifies' if g is None else f'{g[0]} x {g[1]} qualifies'}")
+        return
     if not a.report:
         if not a.no_forced:
             for g in grids:
@@ -371,11 +461,13 @@ def main():
                       flush=True)
         t0 = time.perf_counter()
         try:
-            run_sweep(a.case, all_specs(grids), a.out, jobs=a.jobs, desc="grid study")
+            run_sweep(a.case, all_specs(grids, None if a.only is None else set(a.only), a.held_only), a.out,
+                      jobs=a.jobs, desc="grid study")
         except SweepError as e:
             print(e)
         print(f"this invocation: {time.perf_counter() - t0:.0f} s wall")
-    held = coupled_table(grids, run_dir, a.case, HELD_SUBSTEP)
+    held_grids = study_grids(grids, HELD_SUBSTEP)
+    held = coupled_table(held_grids, run_dir, a.case, HELD_SUBSTEP)
     rows = with_estimates(coupled_table(grids, run_dir, a.case), held)
     forced = []
     for g in grids:
@@ -383,24 +475,24 @@ def main():
     costs = []
     for label, cap in (("", None), (f", sub-step held to {HELD_SUBSTEP:g} s", HELD_SUBSTEP)):
         cost = []
-        for g in grids:
+        for g in study_grids(grids, cap):
             recs = [done(run_dir, s, a.case) for s in coupled_specs([g], cap)]
             recs = [r for r in recs if r is not None]
-            cost.append((len(recs), sum(r.cpu_time for r in recs),
-                         sum(r.duration for r in recs)))
+            cost.append((g, len(recs), sum(r.cpu_time for r in recs), sum(r.duration for r in recs)))
         costs.append((label, cost))
     chosen = default_grid(rows, grids)
-    md = markdown(rows, forced if any(forced) else None, grids, chosen, costs, held, time_check_table(run_dir, a.case))
+    md = markdown(rows, forced if any(forced) else None, grids, chosen, costs, held, time_check_table(run_dir, a.case),
+                  held_grids)
     print(md)
     if a.md:
         Path(a.md).write_text(md)
     if a.plot:
-        plot(a.plot, rows, grids, held)
+        plot(a.plot, rows, grids, held, held_grids)
     if a.summary is not None:
         from hybrid.case import load_case
 
         path = Path(a.summary) if a.summary else load_case(a.case).grid_study_path
-        path.write_text(json.dumps(summary(rows, grids, chosen, md, held), indent=1) + "\n")
+        path.write_text(json.dumps(summary(rows, grids, chosen, md, held, held_grids), indent=1) + "\n")
         print(path)
 
 

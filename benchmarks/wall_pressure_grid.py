@@ -78,6 +78,9 @@ def main():
         for p in probes:
             f, m, c = (r["probes"][p]["mean_crest_Pa"] / 1e3 for r in runs[::-1])
             est = richardson(f, m, c)
+            if not est.determined:
+                print(f"  {p}: {c:.2f}, {m:.2f}, {f:.2f} -> not determined (observed order {est.order:.2f}): refine")
+                continue
             print(f"  {p}: {c:.2f}, {m:.2f}, {f:.2f} -> {est.extrapolated:.2f} +- {est.uncertainty:.2f} "
                   f"({est.kind}, observed order {est.order:.2f}); finest grid {100 * (f - est.extrapolated) / est.extrapolated:+.1f} % from it")
 

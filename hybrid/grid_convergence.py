@@ -1,14 +1,21 @@
 """Grid convergence of a CFD answer: observed order, Richardson's extrapolation and the grid
 convergence index (Roache; the procedure of Celik et al., J. Fluids Eng. 130, 2008, for a
-constant refinement ratio r).
+constant refinement ratio r), and the judgement of a grid against the estimate.
 
 Three grids, fine to coarse, phi_1, phi_2, phi_3: e21 = phi_2 - phi_1, e32 = phi_3 - phi_2.
-Monotone convergence (e32 / e21 > 0): p = ln(e32 / e21) / ln r, phi_ext = phi_1 + (phi_1 - phi_2)
-/ (r^p - 1), GCI_fine = 1.25 |phi_1 - phi_2| / (r^p - 1) (an uncertainty in the units of phi, not
-relative, so that a near-zero trough is judged on its own scale). Where the observed order is
-not believable (oscillatory convergence, or p outside [p_min, p_max]) the extrapolation takes
-the scheme's formal order and the safety factor 3 instead of 1.25 (Roache's advice for two-grid
-estimates): the answer then says which it did.
+Monotone convergence (e32 / e21 > 0) with the observed order p = ln(e32 / e21) / ln r in
+[p_min, p_max]: phi_ext = phi_1 + (phi_1 - phi_2) / (r^p - 1), GCI_fine = 1.25 |phi_1 - phi_2| /
+(r^p - 1) (an uncertainty in the units of phi, not relative, so that a near-zero trough is
+judged on its own scale). Otherwise nothing is extrapolated:
+  - oscillatory (e32 / e21 < 0): the estimate is the middle of the three grids' range and its
+    uncertainty half the range, an answer inside the values the grids gave, never beyond them;
+  - order out of [p_min, p_max] ("not determined"): no estimate (nan): the grids are not yet in
+    the asymptotic range (p < p_min), or the coarse grid is off by chance (p > p_max); refine.
+Grids that agree within `floor` (round-off, the runs' settling tolerance) are "converged".
+
+A grid qualifies at a point when its error plus the estimate's uncertainty plus the band of an
+unsettled run's last windows is within the tolerance: relative at peaks and between them, in the
+value's units at troughs. A point whose estimate is not determined qualifies no grid.
 """
 from __future__ import annotations
 
@@ -21,15 +28,20 @@ from pathlib import Path
 @dataclass(frozen=True)
 class Richardson:
     order: float                 # observed order (nan where e32 / e21 <= 0)
-    order_used: float            # the order behind the extrapolation
-    extrapolated: float          # the grid-converged estimate
-    uncertainty: float           # GCI of the finest grid, in the units of the values
-    kind: str                    # "monotone", "oscillatory", "order out of range", "converged"
+    order_used: float            # the order behind the extrapolation (nan where none)
+    extrapolated: float          # the grid-converged estimate (nan where not determined)
+    uncertainty: float           # GCI of the finest grid, or half the range: in the units of the values
+    kind: str                    # "monotone", "oscillatory", "not determined", "converged"
+
+    @property
+    def determined(self):
+        return math.isfinite(self.extrapolated)
 
 
 def richardson(fine, medium, coarse, ratio=2.0, *, formal_order=1.0, p_min=0.5, p_max=4.0, floor=0.0):
     """Richardson's estimate from three grids refined by `ratio` each time. floor: a difference
-    below which two grids count as equal (round-off, or the settling tolerance of the runs)."""
+    below which two grids count as equal (round-off, or the settling tolerance of the runs);
+    formal_order: the order that sets the uncertainty where only the two finest agree."""
     for v in (fine, medium, coarse, ratio):
         if not math.isfinite(v):
             raise ValueError(f"grid values must be finite, got {fine}, {medium}, {coarse} (ratio {ratio})")
@@ -43,14 +55,40 @@ def richardson(fine, medium, coarse, ratio=2.0, *, formal_order=1.0, p_min=0.5, 
         gain = ratio**formal_order - 1.0
         return Richardson(math.nan, formal_order, fine, 3.0 * abs(e32) / gain / ratio**formal_order, "converged")
     q = e32 / e21
-    p = math.log(q) / math.log(ratio) if q > 0 else math.nan
-    if q > 0 and p_min <= p <= p_max:
-        p_used, safety, kind = p, 1.25, "monotone"
-    else:
-        p_used, safety = formal_order, 3.0
-        kind = "oscillatory" if q <= 0 else "order out of range"
-    gain = ratio**p_used - 1.0
-    return Richardson(p, p_used, fine - e21 / gain, safety * abs(e21) / gain, kind)
+    if q <= 0:
+        lo, hi = min(fine, medium, coarse), max(fine, medium, coarse)
+        return Richardson(math.nan, math.nan, 0.5 * (lo + hi), 0.5 * (hi - lo), "oscillatory")
+    p = math.log(q) / math.log(ratio)
+    if not p_min <= p <= p_max:
+        return Richardson(p, math.nan, math.nan, math.nan, "not determined")
+    gain = ratio**p - 1.0
+    return Richardson(p, p, fine - e21 / gain, 1.25 * abs(e21) / gain, "monotone")
+
+
+def margin(kind, value, est, band=0.0):
+    """|value - estimate| + the estimate's uncertainty + band (an unsettled run's window spread,
+    in the value's units): relative to the estimate at peaks and between, absolute at troughs;
+    inf where the estimate is not determined."""
+    if est is None or not est.determined:
+        return math.inf
+    total = abs(value - est.extrapolated) + est.uncertainty + abs(band)
+    return total if kind == "trough" else total / abs(est.extrapolated)
+
+
+def qualifies(kind, value, est, band, peak_tol, trough_tol):
+    """Whether a grid's value at a study point is within the tolerance once the estimate's
+    uncertainty and the run's band are counted (margin)."""
+    return margin(kind, value, est, band) <= (trough_tol if kind == "trough" else peak_tol)
+
+
+def coarsest_qualifying(points, grids, peak_tol, trough_tol):
+    """The coarsest of grids that qualifies at every point, or None. points: (kind, values per
+    grid (None where not run), bands per grid, Richardson estimate or None)."""
+    for gi, g in enumerate(grids):
+        if all(vals[gi] is not None and qualifies(kind, vals[gi], est, bands[gi], peak_tol, trough_tol)
+               for kind, vals, bands, est in points):
+            return g
+    return None
 
 
 def point_error(kind, value, converged):
@@ -89,8 +127,11 @@ def grid_note(study, cells):
     peak, trough = grid_errors(study["points"], cells)
     chosen = study.get("default")
     tol = f"{100 * study.get('peak_tolerance', 0.02):g} % / {study.get('trough_tolerance_deg_per_m', 0.02):g} deg/m"
-    tail = (f"; the coarsest grid within {tol} of it: {chosen[0]} x {chosen[1]}" if chosen
-            else f"; no grid of the study is within {tol} of it")
+    open_ = sum(1 for pt in study["points"] if pt.get("converged_deg_per_m") is None)
+    tail = (f"; the coarsest grid within {tol} of it, the estimate's uncertainty counted: {chosen[0]} x {chosen[1]}"
+            if chosen else f"; no grid of the study is within {tol} of it, the estimate's uncertainty counted")
+    if open_:
+        tail += f" ({open_} of {len(study['points'])} points without an estimate: not determined)"
     if peak is None and trough is None:
         return f"VOF sections {cells[0]} x {cells[1]}: not in the grid study{tail}"
     parts = []

@@ -17,12 +17,56 @@ def test_richardson_recovers_the_limit_and_order_of_a_power_law(p):
     assert r.uncertainty == pytest.approx(1.25 * abs(phi(0.1) - 1.7), rel=1e-9)
 
 
-def test_oscillating_or_implausible_orders_fall_back_to_first_order_with_factor_three():
+def test_an_oscillating_sequence_is_its_range_and_an_implausible_order_is_not_determined():
+    """Oscillatory: the middle of the three grids' range, +- half of it, never beyond the values;
+    an observed order outside [0.5, 4] (9, or the 0.44 the FPSO's 18 % peak had on 48/96/192):
+    no estimate at all, instead of an extrapolation at an assumed order."""
     r = richardson(1.0, 1.1, 0.95)                     # e21 = 0.1, e32 = -0.15
-    assert r.kind == "oscillatory" and math.isnan(r.order) and r.order_used == 1.0
-    assert r.extrapolated == pytest.approx(0.9) and r.uncertainty == pytest.approx(0.3)
+    assert r.kind == "oscillatory" and math.isnan(r.order)
+    assert r.extrapolated == pytest.approx(1.025) and r.uncertainty == pytest.approx(0.075)
+    assert r.extrapolated - r.uncertainty == pytest.approx(0.95) and r.extrapolated + r.uncertainty == pytest.approx(1.1)
+    # the forced port-wall elevation of the old study: 8.5, 7.0, 7.9 m (coarse to fine), which the
+    # old rule turned into 5.53 +- 4.4 m, outside every grid's value
+    r = richardson(7.9, 7.0, 8.5)
+    assert r.kind == "oscillatory" and (r.extrapolated, r.uncertainty) == pytest.approx((7.75, 0.75))
     r = richardson(1.0, 1.001, 1.5)                    # p = ln(499) / ln 2 = 9
-    assert r.kind == "order out of range" and r.order == pytest.approx(math.log2(499))
+    assert r.kind == "not determined" and r.order == pytest.approx(math.log2(499))
+    assert not r.determined and math.isnan(r.extrapolated)
+    slow = lambda h: 2.36 - 0.1 * h**0.44                # converging, but too slowly to extrapolate
+    r = richardson(slow(1), slow(2), slow(4))
+    assert r.kind == "not determined" and r.order == pytest.approx(0.44, rel=1e-9)
+
+
+def test_a_grid_qualifies_only_with_the_estimates_uncertainty_and_the_runs_band_counted():
+    """A second-order peak 2.0 (1 - 0.08 (24 / n)^2) on 24, 48, 96, 192 cells: Richardson on the
+    three finest recovers 2.0 with the GCI 1.25 x 0.5 % x 2.0 / 3 of 96 x 68's step. 96 x 68 is
+    0.5 % off, so with 2 % it qualifies (0.5 % + 0.21 %), with 0.6 % it does not; 48 x 34 (2 %
+    off) fails 2 % once the uncertainty is counted; an unsettled run whose windows spread 1.5 %
+    fails where the settled one passed; an undetermined point qualifies no grid."""
+    from hybrid.grid_convergence import coarsest_qualifying, margin, qualifies
+
+    f = lambda n: 2.0 * (1 - 0.08 * (24 / n) ** 2)
+    grids = ((24, 17), (48, 34), (96, 68), (192, 136))
+    vals = [f(g[0]) for g in grids]
+    est = richardson(vals[3], vals[2], vals[1])
+    assert est.extrapolated == pytest.approx(2.0, rel=1e-12)
+    assert est.uncertainty == pytest.approx(1.25 * abs(vals[3] - vals[2]) / 3, rel=1e-9)
+    assert margin("peak", vals[2], est) == pytest.approx(0.005 + est.uncertainty / 2.0, rel=1e-9)
+    assert qualifies("peak", vals[2], est, 0.0, 0.02, 0.02) and not qualifies("peak", vals[2], est, 0.0, 0.006, 0.02)
+    assert not qualifies("peak", vals[1], est, 0.0, 0.02, 0.02)           # exactly 2 % off: the GCI tips it
+    assert not qualifies("peak", vals[2], est, 0.015 * vals[2], 0.02, 0.02)
+    no_band = [0.0] * 4
+    assert coarsest_qualifying([("peak", vals, no_band, est)], grids, 0.02, 0.02) == (96, 68)
+    # a trough judged in deg/m: 0.05 + 0.16 (24 / n)^2
+    tr = lambda n: 0.05 + 0.16 * (24 / n) ** 2
+    tv = [tr(g[0]) for g in grids]
+    test = richardson(tv[3], tv[2], tv[1])
+    pts = [("peak", vals, no_band, est), ("trough", tv, no_band, test)]
+    assert coarsest_qualifying(pts, grids, 0.02, 0.02) == (96, 68)          # 0.01 + 0.004 deg/m
+    assert coarsest_qualifying(pts, grids, 0.02, 0.012) == (192, 136)
+    undetermined = richardson(1.0, 1.001, 1.5)
+    assert coarsest_qualifying(pts + [("between", [1.0] * 4, no_band, undetermined)], grids, 0.02, 0.02) is None
+    assert coarsest_qualifying([("peak", vals[:2] + [None, None], no_band, est)], grids, 0.02, 0.02) is None
 
 
 def test_grids_that_agree_within_the_floor_are_converged():
@@ -52,3 +96,7 @@ def test_a_grids_errors_and_note_come_from_the_study_points():
     assert grid_errors(pts, (190, 130)) == (None, None)
     note = grid_note({"points": pts, "default": [96, 68]}, (24, 17))
     assert "peaks up to 8.0 %" in note and "troughs up to 0.160 deg/m" in note and "96 x 68" in note
+    assert "uncertainty counted" in note and "not determined" not in note
+    note = grid_note({"points": pts + [{"kind": "peak", "roll_deg_per_m": {}, "converged_deg_per_m": None}],
+                      "default": None}, (24, 17))
+    assert "no grid of the study is within" in note and "1 of 3 points without an estimate: not determined" in note
