@@ -3,7 +3,8 @@ each grid is from the grid-converged value.
 
     python benchmarks/grid_convergence.py [--jobs 2] [--grids 24x17 48x34 96x68 192x136]
                                           [--out results/grid] [--report] [--md FILE] [--plot PNG]
-                                          [--summary [JSON]]
+                                          [--summary [JSON]] [--only FILL:OMEGA ...] [--held-only]
+    python benchmarks/grid_convergence.py --from-summary cases/fpso.grid_study.json [--summary] [--plot PNG]
 
 Two parts, on grids each twice as fine as the last:
   coupled: the roll RAO in 1 m beam waves with both tanks as VOF sections, at each filling on the
@@ -15,9 +16,13 @@ Two parts, on grids each twice as fine as the last:
     0.57 rad/s, without coupling: the roll moment and sway force on the ship and the port wall's
     elevation, which separates the tank's grid error from the coupling's.
 For every quantity, the three finest grids give the observed order, Richardson's estimate of the
-grid-converged value and its uncertainty (hybrid.grid_convergence: GCI). The default grid then
-follows: the coarsest whose peaks are within 2 % of the converged estimate and whose troughs are
-within 0.02 deg/m of it. --md writes the tables as markdown (docs/validation.md takes them in);
+grid-converged value and its uncertainty (hybrid.grid_convergence: the GCI; a range where the
+sequence oscillates; nothing where the order is out of range). Where 192 x 136 left the 18 %
+reference undetermined, the held runs go on to 384 x 272 (REFINED). The default grid then
+follows: the coarsest whose error plus the estimate's uncertainty plus an unsettled run's band is
+within 2 % at every peak and between point and within 0.02 deg/m at every trough.
+--from-summary judges a stored study's values by today's rule without running anything (a grid
+it lacks is read from OUT's runs). --md writes the tables as markdown (docs/validation.md takes them in);
 --summary writes the points, the estimates and the chosen grid as JSON (default: next to the
 case, cases/fpso.grid_study.json, which `hybrid compare` and the flagship sweep read to say how
 far their grid is from the converged roll).
@@ -296,7 +301,8 @@ def table(rows, grids):
                     errs.append(f"{100 * (v - est.extrapolated) / est.extrapolated:+.1f} "
                                 f"({100 * margin(kind, v, est, b):.1f}) %")
             kind_note = "" if est.kind == "monotone" else f", {est.kind}"
-            tail = [order, f"{est.extrapolated:.3f} (+-{est.uncertainty:.3f}{kind_note})"] + errs
+            rel = "" if kind == "trough" else f", {100 * est.uncertainty / abs(est.extrapolated):.1f} %"
+            tail = [order, f"{est.extrapolated:.3f} (+-{est.uncertainty:.3f}{rel}{kind_note})"] + errs
         out.append(f"| {100 * fill:.0f} % | {w:.2f} | {kind} | " + " | ".join(cells + tail) + " |")
     return out
 
@@ -403,8 +409,8 @@ def plot(png, rows, grids, held=None, held_grids=None):
         ax.legend(fontsize=7)
     axes[0].set_ylabel("roll RAO (deg/m)")
     fig.suptitle("FPSO VOF sections: roll RAO against the grid; circles: the sub-step as by default (open: not "
-                 f"settled); crosses, dashed: held to {HELD_SUBSTEP:g} s; squares: Richardson's estimate from the "
-                 "held runs and its GCI", fontsize=8)
+                 f"settled); crosses, dashed: held to {HELD_SUBSTEP:g} s; squares: the estimate from the held runs "
+                 "and its uncertainty (hybrid.grid_convergence; none where not determined)", fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
     print(png)
@@ -439,11 +445,16 @@ def main():
               f"a grid not in it read from {run_dir}):\n")
         md = markdown(rows, None, grids, chosen, [], held, None, held_grids)
         print(md)
+        if a.plot:
+            plot(a.plot, rows, grids, held, held_grids)
         if a.summary is not None:           # the same study, judged again: its values kept, its verdict today's
             from hybrid.case import load_case
 
             path = Path(a.summary) if a.summary else load_case(a.case).grid_study_path
-            out = summary(rows, grids, chosen, md, held, held_grids)
+            kept = ("\n\nAs the study printed itself when its runs were made (the rule before issue 25: its "
+                    "estimates and default grid are superseded by the tables above; its forced-section, time-step "
+                    "and cost tables stand):\n\n" + stored["markdown"]) if stored.get("markdown") else ""
+            out = summary(rows, grids, chosen, md + kept, held, held_grids)
             out["judged_from"] = f"{Path(a.from_summary).name} (stored values; unsettled runs' bands not stored)"
             path.write_text(json.dumps(out, indent=1) + "\n")
             print(path)
@@ -451,6 +462,12 @@ def main():
             mine = [(kind, vals, bands, est) for f, _, kind, vals, _, bands, est in rows if f == fill]
             g = coarsest_qualifying(mine, grids, PEAK_TOL, TROUGH_TOL)
             print(f"{100 * fill:.0f} %: {'no grid qualifies' if g is None else f'{g[0]} x {g[1]} qualifies'}")
+        if a.summary is not None:
+            from hybrid.case import load_case
+            from hybrid.grid_convergence import grid_note, load_study
+
+            case = load_case(a.case)
+            print(grid_note(load_study(path), tuple(case.tank_model.vof_cells)))
         return
     if not a.report:
         if not a.no_forced:

@@ -120,6 +120,30 @@ def load_study(path):
     return json.loads(path.read_text()) if path.exists() else None
 
 
+def grid_verdict(study, cells):
+    """Per filling (fraction -> text) whether the grid `cells` qualifies at every point of the
+    study (its stored margins, the uncertainty counted), and where not, the worst point; {} where
+    the study has no margins for that grid."""
+    key = f"{cells[0]}x{cells[1]}"
+    tol = {"peak": study.get("peak_tolerance", 0.02), "between": study.get("peak_tolerance", 0.02),
+           "trough": study.get("trough_tolerance_deg_per_m", 0.02)}
+    out = {}
+    for fill in sorted({pt["fill"] for pt in study["points"] if "fill" in pt}):
+        pts = [pt for pt in study["points"] if pt.get("fill") == fill and key in pt.get("margin", {})]
+        if not pts:
+            continue
+        bad = []
+        for pt in pts:
+            m = pt["margin"][key]
+            where = f"{pt['omega_rad_s']:.2f} rad/s"
+            if m is None:
+                bad.append(f"{where} not determined")
+            elif m > tol[pt["kind"]]:
+                bad.append(f"{where} {m:.3f} deg/m" if pt["kind"] == "trough" else f"{where} {100 * m:.2f} %")
+        out[fill] = "qualifies" if not bad else "not: " + ", ".join(bad)
+    return out
+
+
 def grid_note(study, cells):
     """One line: how far the grid `cells` is from the study's grid-converged roll, or None."""
     if study is None:
@@ -139,5 +163,8 @@ def grid_note(study, cells):
         parts.append(f"peaks up to {100 * peak:.1f} %")
     if trough is not None:
         parts.append(f"troughs up to {trough:.3f} deg/m")
+    verdict = grid_verdict(study, cells)
+    if verdict:
+        tail += "; this grid by filling: " + "; ".join(f"{100 * f:.0f} % {v}" for f, v in verdict.items())
     return (f"VOF sections {cells[0]} x {cells[1]}: the grid study puts its roll {' and '.join(parts)} from the "
             f"grid-converged estimate{tail}")

@@ -19,6 +19,7 @@ def flat(text):
 
 
 def numbers(text):
+    text = re.sub(r"(?<=\d),(?=\d{3}\b)", "", text)          # 3,379 as 3379
     return {n.lstrip("+-") for n in NUMBER.findall(text)}
 
 

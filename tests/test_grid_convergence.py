@@ -100,3 +100,20 @@ def test_a_grids_errors_and_note_come_from_the_study_points():
     note = grid_note({"points": pts + [{"kind": "peak", "roll_deg_per_m": {}, "converged_deg_per_m": None}],
                       "default": None}, (24, 17))
     assert "no grid of the study is within" in note and "1 of 3 points without an estimate: not determined" in note
+
+
+def test_the_verdict_per_filling_names_the_points_a_grid_misses():
+    from hybrid.grid_convergence import grid_note, grid_verdict
+
+    pts = [{"fill": 0.18, "omega_rad_s": 0.51, "kind": "between", "roll_deg_per_m": {"96x68": 0.635},
+            "converged_deg_per_m": 0.622, "margin": {"96x68": 0.026}},
+           {"fill": 0.18, "omega_rad_s": 0.60, "kind": "peak", "roll_deg_per_m": {"96x68": 2.26},
+            "converged_deg_per_m": None, "margin": {"96x68": None}},
+           {"fill": 0.37, "omega_rad_s": 0.60, "kind": "trough", "roll_deg_per_m": {"96x68": 0.037},
+            "converged_deg_per_m": 0.038, "margin": {"96x68": 0.002}}]
+    study = {"points": pts, "default": None, "peak_tolerance": 0.02, "trough_tolerance_deg_per_m": 0.02}
+    v = grid_verdict(study, (96, 68))
+    assert v == {0.18: "not: 0.51 rad/s 2.60 %, 0.60 rad/s not determined", 0.37: "qualifies"}
+    assert grid_verdict(study, (24, 17)) == {}
+    note = grid_note(study, (96, 68))
+    assert "18 % not: 0.51 rad/s 2.60 %, 0.60 rad/s not determined; 37 % qualifies" in note
