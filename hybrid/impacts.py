@@ -12,7 +12,7 @@ The threshold is T = m + max(5 s, F):
       probability 2.9e-7 a row (a linear multisine sea is near Gaussian); a sinusoid of amplitude
       A, for which s = 0.742 A, never reaches m + A;
   F   the floor, a rise no sloshing without impact needs: IMPACT_FLOOR rho_l g H, H the tank's
-      height (0.1 rho_l g H: 31.7 kPa in the FPSO's 32.3 m tanks, 0.69 kPa in a 0.7 m model tank).
+      height (0.1 rho_l g H: 31.6 kPa in the FPSO's 32.23 m tanks, 0.69 kPa in a 0.7 m model tank).
       So a flat record does not turn its noise into impacts, nor a gas record its transients.
 A user threshold (impact_threshold_Pa, where a design rule gives one) replaces T.
 

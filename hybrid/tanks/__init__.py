@@ -13,7 +13,7 @@ interface as a Protocol; TankBase gives the name and the sub-step count):
   probes() -> dict of named scalars to record (free-surface elevations at the walls, m);
   pressure_names, pressures() -> (value Pa, peak Pa, wet) at the tank's pressure probes (VOF
           sections only: the others have none), wet the largest liquid fraction of each probe's
-          cell since the last call; impact_floor_Pa: hybrid.impacts.impact_floor of the tank;
+          cell since the last call, and impact_floor_Pa (hybrid.impacts.impact_floor of the tank);
   start_periodic(w, x): before the first step, put the liquid on its linear steady response to
           the ship's harmonic motion Re(x exp(i w t)) (x (6,) complex), for runs that start on
           the frequency-domain solution instead of from rest.
@@ -133,13 +133,6 @@ class TankBase:
 
     def pressures(self):
         return np.zeros(0), np.zeros(0), np.zeros(0)
-
-    @property
-    def impact_floor_Pa(self):
-        from ..impacts import impact_floor
-
-        s = self.geometry.spec
-        return impact_floor(s.liquid_density, getattr(self, "g", 9.81), s.height)
 
     @property
     def name(self):

@@ -94,6 +94,13 @@ class VofTank(TankBase):
     def pressure_names(self):
         return [f"p{i + 1}" for i in range(len(self.tank.pressure_probes))]
 
+    @property
+    def impact_floor_Pa(self):
+        """The floor of the impact threshold at this section's probes (hybrid.impacts.impact_floor)."""
+        from ..impacts import impact_floor
+
+        return impact_floor(self.geometry.spec.liquid_density, self.g, self.geometry.spec.height)
+
     def pressures(self):
         """(value Pa, peak Pa, wet) at the section's pressure probes (vof2d.Tank.take_pressures)."""
         return self.tank.take_pressures(wetness=True)
