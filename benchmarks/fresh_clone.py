@@ -14,8 +14,6 @@ commit, the command and the machine, which docs/quotes.toml may quote from.
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import re
 import subprocess
 import sys
@@ -23,17 +21,13 @@ import tempfile
 import time
 from pathlib import Path
 
+from record import commit, header, machine
+
 ROOT = Path(__file__).parents[1]
 LINE = ("python3 -m venv .venv && .venv/bin/pip install -e . && "
         ".venv/bin/hybrid compare cases/fpso.toml --quick --jobs 2")
 NOISE = re.compile(r"^\s*(Processing|Requirement|Collecting|Downloading|Obtaining|Looking in|WARNING: Location|\s+━|"
                    r"\s+(Building|Created|Stored)|Building|Installing build|Getting requirements|Preparing|Checking)")
-
-
-def machine():
-    return (f"{os.cpu_count()} cores, {os.sysconf('SC_PAGE_SIZE') * os.sysconf('SC_PHYS_PAGES') / 2**30:.0f} GiB, "
-            f"{platform.machine()}, Python {platform.python_version()}, load average "
-            f"{' '.join(f'{x:.2f}' for x in os.getloadavg())} at the start")
 
 
 def run(workdir):
@@ -81,9 +75,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--record", help="write the timed lines to this file too")
     a = ap.parse_args()
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    head = [f"# command: {LINE}", f"# in: a fresh clone of {commit}", f"# machine: {machine()}",
-            f"# date: {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}", "# printed by: benchmarks/fresh_clone.py"]
+    head = header(LINE, f"a fresh clone of {commit()}", "printed by: benchmarks/fresh_clone.py")
+    head[2] = f"# machine: {machine('at the start')}"
     with tempfile.TemporaryDirectory() as tmp:
         lines, rc = run(tmp)
     kept, first_bar, last_bar = [], set(), {}

@@ -183,22 +183,15 @@ def study(values, grids, tol):
 
 def coupled_table(grids, run_dir, case_path, max_substep=None):
     """Rows (fill, omega, kind, per-grid roll deg/m, settled flags and bands, Richardson) of what is
-    on disk; the band of a run that did not settle is its last window change times its roll
-    (deg/m), 0 for a settled one."""
-    rows = []
-    for fill, pts in POINTS.items():
-        for w, kind in pts:
-            vals, settled, bands = [], [], []
-            for g in grids:
-                r = done(run_dir, coupled_spec(w, fill, g, max_substep), case_path)
-                vals.append(None if r is None else float(_roll_deg(r)))
-                settled.append(None if r is None else bool(r.settled))
-                bands.append(0.0 if r is None or r.settled else
-                             float(_roll_deg(r)) * (r.change if math.isfinite(r.change) else 1.0))
-            # the runs settle to 1 % of the roll window to window: differences below that are noise
-            floor = 0.01 * max((v for v in vals if v is not None), default=0.0)
-            rows.append((fill, w, kind, vals, settled, bands, study(vals, grids, floor)))
-    return rows
+    on disk (summary_table with nothing stored)."""
+    return summary_table({"points": []}, grids, "roll_deg_per_m", run_dir, case_path, max_substep)
+
+
+def _band(r):
+    """deg/m: an unsettled run's last window change times its roll (the whole roll where the run
+    was too short to judge); 0 for a settled one."""
+    v = float(_roll_deg(r))
+    return 0.0 if r.settled else v * (r.change if math.isfinite(r.change) else 1.0)
 
 
 def summary_table(stored, grids, key, run_dir=None, case_path=None, max_substep=None):
@@ -221,8 +214,7 @@ def summary_table(stored, grids, key, run_dir=None, case_path=None, max_substep=
                 if v is None and run_dir is not None:
                     r = done(run_dir, coupled_spec(w, fill, g, max_substep), case_path)
                     if r is not None:
-                        v, ok = float(_roll_deg(r)), bool(r.settled)
-                        b = 0.0 if r.settled else v * (r.change if math.isfinite(r.change) else 1.0)
+                        v, ok, b = float(_roll_deg(r)), bool(r.settled), _band(r)
                 vals.append(v)
                 settled.append(ok if v is not None else None)
                 bands.append(b)

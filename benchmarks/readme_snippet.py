@@ -9,13 +9,13 @@ output headed by the commit, the command, the machine and the wall time.
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import re
 import subprocess
 import sys
 import time
 from pathlib import Path
+
+from record import commit, header, machine
 
 ROOT = Path(__file__).parents[1]
 
@@ -40,12 +40,9 @@ def main():
     if out.returncode:
         sys.stderr.write(out.stderr)
         raise SystemExit(f"the README's snippet failed (exit {out.returncode})")
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
-                            text=True).stdout.strip()
-    head = ["# command: python benchmarks/readme_snippet.py (the README's ```python block)", f"# in: {commit}",
-            f"# machine: {os.cpu_count()} cores, {platform.machine()}, Python {platform.python_version()}, load "
-            f"average {' '.join(f'{x:.2f}' for x in os.getloadavg())} at the end",
-            f"# date: {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}", f"# wall time: {wall:.0f} s"]
+    head = header("python benchmarks/readme_snippet.py (the README's ```python block)", commit(),
+                  f"wall time: {wall:.0f} s")
+    head[2] = f"# machine: {machine('at the end')}"
     text = "\n".join(head) + "\n" + out.stdout
     print(text, end="")
     if a.record:

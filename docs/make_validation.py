@@ -187,22 +187,14 @@ def grid_study_section(case):
     return "\n".join(lines)
 
 
-def _commit():
-    import subprocess
-
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
-                              check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--full", action="store_true", help="hybrid compare on the production grids")
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args()
     sys.path.insert(0, str(ROOT))
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from record import commit
     from hybrid.bem import bem_database
     from hybrid.case import load_case
     from hybrid.compare import QUICK, WAYS, compare
@@ -254,7 +246,7 @@ def main():
     made = len(runs_after - runs_before)
     bem = "the BEM database read from its cache" if bem_cached else "the BEM database computed"
     text = text.replace("{{REUSED}}", f"{bem}, {made} runs made and {len(runs_after & runs_before)} of those on disk "
-                                      f"read back, at commit {_commit()}")
+                                      f"read back, at commit {commit()}")
     (DOCS / "validation.md").write_text(text)
     print(DOCS / "validation.md")
 
