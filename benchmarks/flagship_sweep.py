@@ -37,7 +37,7 @@ from hybrid.sweep import MultisineSpec, RunSpec, SweepError, done, run_sweep
 ROOT = Path(__file__).parents[1]
 FILLS = (0.18, 0.37, 0.56)
 OMEGAS = np.round(np.linspace(0.30, 1.17, 30), 4)        # rad/s, 0.03 apart
-MAX_DURATION = 800.0                                      # s, as `hybrid compare`'s VOF runs
+MAX_DURATION = None        # as `hybrid rao` and `compare`: each run's own limit (hybrid.runs.duration_limits)
 MS_PERIOD = 2 * np.pi / 0.03                              # s: harmonics 0.03 rad/s apart, on OMEGAS
 MS_BAND = (0.285, 1.185)                                  # rad/s: the harmonics 0.30 ... 1.17
 MS_HS = 4.0                                               # m
@@ -168,7 +168,7 @@ def report(specs, run_dir, jobs, case_path):
     unsettled = sum(not r.settled for _, r in fin)
     print(f"\n{len(fin)} of {len(specs)} runs finished: {sim:.0f} s simulated in {cpu:.0f} s of run CPU time "
           f"({cpu / sim:.3f} s per simulated s, {cpu / len(fin):.0f} s a run); on {jobs} processes "
-          f"{cpu / jobs / 3600:.2f} h; {unsettled} runs not settled in {MAX_DURATION:.0f} s")
+          f"{cpu / jobs / 3600:.2f} h; {unsettled} runs without their answer by their limit (hybrid.runs.duration_limits)")
     timed = [r for _, r in fin if (r.cost or {}).get("time_tanks_s") is not None]
     if timed:
         wall = sum(r.wall_time for r in timed)

@@ -42,6 +42,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 from flagship_sweep import MAX_DURATION, _roll_deg  # noqa: E402
 
 from hybrid.grid_convergence import coarsest_qualifying, grid_errors, margin, richardson  # noqa: E402
+from hybrid.settling import GRID_PEAK_REL, GRID_TROUGH_DEG_PER_M  # noqa: E402
 from hybrid.sweep import RunSpec, SweepError, done, run_sweep  # noqa: E402
 
 ROOT = Path(__file__).parents[1]
@@ -53,8 +54,8 @@ POINTS = {0.18: ((0.39, "peak"), (0.45, "trough"), (0.51, "between"), (0.60, "pe
           0.56: ((0.45, "peak"), (0.54, "between"), (0.66, "trough"), (0.81, "peak"))}
 HELD_SUBSTEP = 0.025            # s: the reference runs' sub-step cap (a quarter of the coupling step)
 TIME_CHECK = (((0.56, 0.81), (0.18, 0.60)), (96, 68), (None, 0.05, 0.025, 0.0125))   # points, grid, caps (s)
-PEAK_TOL = 0.02                 # of the converged estimate
-TROUGH_TOL = 0.02               # deg/m
+PEAK_TOL = GRID_PEAK_REL        # of the converged estimate (hybrid.settling: twice a run's own tolerance)
+TROUGH_TOL = GRID_TROUGH_DEG_PER_M   # deg/m
 FORCED = (0.18, 0.57, 30)       # filling, rad/s, periods
 # where the three grids up to 192 x 136 did not give an estimate (18 %: observed orders 0.44 and
 # out of range), the reference runs go one grid further (held sub-step: a refinement in space)
@@ -188,10 +189,15 @@ def coupled_table(grids, run_dir, case_path, max_substep=None):
 
 
 def _band(r):
-    """deg/m: an unsettled run's last window change times its roll (the whole roll where the run
-    was too short to judge); 0 for a settled one."""
+    """deg/m: how far a run without its answer may be off: its uncertainty (hybrid.settling), or for
+    a record made before runs kept one, its last window change times its roll (the whole roll where
+    the run was too short to judge); 0 for a run with its answer."""
+    if r.settled:
+        return 0.0
+    if r.uncertainty is not None and math.isfinite(r.uncertainty[3]):
+        return math.degrees(float(r.uncertainty[3]))
     v = float(_roll_deg(r))
-    return 0.0 if r.settled else v * (r.change if math.isfinite(r.change) else 1.0)
+    return v * (r.change if math.isfinite(r.change) else 1.0)
 
 
 def summary_table(stored, grids, key, run_dir=None, case_path=None, max_substep=None):

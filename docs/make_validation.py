@@ -187,13 +187,33 @@ def grid_study_section(case):
     return "\n".join(lines)
 
 
+def refresh_grid_study(case):
+    """Put today's grid study section into validation.md between the template's text around
+    {{GRID_STUDY}}, leaving the rest of the page (and what made it) as it is."""
+    before, after = (DOCS / "validation_template.md").read_text().split("{{GRID_STUDY}}")
+    head, tail = before[-300:], after[:60]
+    page = (DOCS / "validation.md").read_text()
+    i, j = page.find(head), page.find(tail)
+    if i < 0 or j < i:
+        raise SystemExit("validation.md does not hold the template's grid-study section: run the whole script")
+    (DOCS / "validation.md").write_text(page[:i + len(head)] + grid_study_section(case) + page[j:])
+    print(DOCS / "validation.md", "(grid study section)")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--full", action="store_true", help="hybrid compare on the production grids")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--grid-study-only", action="store_true",
+                    help="only put the grid study's tables (cases/fpso.grid_study.json) into validation.md as it is")
     a = ap.parse_args()
     sys.path.insert(0, str(ROOT))
     sys.path.insert(0, str(ROOT / "benchmarks"))
+    if a.grid_study_only:
+        from hybrid.case import load_case
+
+        refresh_grid_study(load_case(ROOT / "cases" / "fpso.toml"))
+        return
     from record import commit
     from hybrid.bem import bem_database
     from hybrid.case import load_case

@@ -100,7 +100,7 @@ def _run_path(args, case, spec):
 
 
 def cmd_run(args):
-    from .runs import run_regular
+    from .runs import duration_limits, run_regular
     from .setup import filling, plane_for_heading
     from .simulate import refuse_overwrite
     from .sweep import RunSpec
@@ -128,12 +128,14 @@ def cmd_run(args):
     fill = "" if setup.fill is None else f", fill {100 * setup.fill:g} %"
     grid = f", VOF sections {'x'.join(map(str, setup.inputs()['vof_cells']))} cells" if model == "vof" else ""
     dt = setup.time_step(args.omega)
-    max_duration = args.max_duration or case.simulation.max_duration
+    limit, max_duration = duration_limits(setup, args.omega, args.heading, start, args.max_duration)
+    why = ("as given" if args.max_duration else
+           f"what the run must resolve; {max_duration:.0f} s, the case's max_duration, if it is still growing then")
     print(f"{case.name}: omega {args.omega:g} rad/s, heading {args.heading:g} deg, tanks {setup.model}{fill}{grid}, "
-          f"start {start}, dt {dt:.4g} s, until settled or {max_duration:g} s", flush=True)
+          f"start {start}, dt {dt:.4g} s, until it has its answer or {limit:.0f} s ({why})", flush=True)
     from tqdm import tqdm
 
-    bar = tqdm(desc="steps (stops once settled)", unit="step", total=int(math.ceil(max_duration / dt)),
+    bar = tqdm(desc="steps (stops once it has its answer)", unit="step", total=int(math.ceil(limit / dt)),
                disable=args.quiet)
     try:
         res = run_regular(setup, args.omega, amplitude=args.amplitude, heading_deg=args.heading, path=out,
@@ -195,8 +197,9 @@ def cmd_rao(args):
         scheduler=args.scheduler, progress=not args.quiet, hs=args.hs, periods=args.periods or 2,
         max_duration=args.max_duration)
     if notes["unsettled"]:
-        print(f"warning: not settled within max_duration at omega = "
-              f"{', '.join(f'{w:.3g}' for w in notes['unsettled'])} rad/s", file=sys.stderr)
+        print(f"warning: no answer within the tolerance at omega = "
+              f"{', '.join(f'{w:.3g} ({s})' for w, s in zip(notes['unsettled'], notes['unsettled_states']))} rad/s "
+              "(rao.csv's state and uncertainty columns say how far each one is)", file=sys.stderr)
     lines, files = write_curve(out, setup, omegas, rao, coherence, args.heading, args.domain, f"{case.name}: {tag}",
                                notes)
     print("\n".join(lines + [str(f) for f in files]))

@@ -29,8 +29,8 @@ from .tanks import build_tanks
 
 WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF", "TD VOF multisine")
 # "vof_beam" / "vof_head": the VOF runs' frequencies where they differ from the linear ones';
-# "vof_max_duration": their longest run (s): an undamped VOF tank near a coupled resonance does
-# not settle to 1 % (reported), and it is where the time goes;
+# "vof_max_duration": their longest run (s); None: each run's own limit, what it must resolve
+# (hybrid.runs.duration_limits), as in `hybrid rao`;
 # "multisine": (spacing, lowest, highest) rad/s of the one-run VOF curve's harmonics per seas;
 # "multisine_seeds": how many random-phase realisations its curve averages (at 18 % one
 # realisation's roll below 0.6 rad/s scatters by up to 25 % of the peak between seeds, 48 x 34);
@@ -39,10 +39,10 @@ WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF", "TD VOF multisine")
 # 0.7 % of the peak, benchmarks/README.md)
 QUICK = {"beam": np.round(np.linspace(0.30, 1.00, 11), 4), "head": np.round(np.linspace(0.30, 0.80, 6), 4),
          "vof_beam": (0.37, 0.44, 0.51, 0.58, 0.72, 0.86), "vof_head": (0.4, 0.6), "cells": (24, 17),
-         "vof_max_duration": 500.0, "vof_start": "periodic", "multisine": {"beam": (0.03, 0.30, 1.02), "head": (0.03, 0.30, 0.81)}}
+         "vof_max_duration": None, "vof_start": "periodic", "multisine": {"beam": (0.03, 0.30, 1.02), "head": (0.03, 0.30, 0.81)}}
 FULL = {"beam": np.round(np.linspace(0.30, 1.20, 31), 4), "head": np.round(np.linspace(0.30, 1.00, 15), 4),
         "vof_beam": np.round(np.linspace(0.30, 1.00, 11), 4), "vof_head": (0.35, 0.45, 0.6, 0.75),
-        "cells": None, "vof_max_duration": 800.0, "vof_start": "periodic",
+        "cells": None, "vof_max_duration": None, "vof_start": "periodic",
         "multisine": {"beam": (0.025, 0.30, 1.20), "head": (0.025, 0.30, 1.00)}, "multisine_seeds": 3}
 HEADINGS = (("beam", 90.0, 3, "roll"), ("head", 180.0, 4, "pitch"))
 
@@ -97,12 +97,15 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
             multisine_count[key] = n + 1
             continue
         way = "TD linear" if spec.model == "linear" else "TD VOF"
-        w, rows, settled = curves.setdefault((name, spec.fill, way), ([], [], []))
+        w, rows, settled, states, unc = curves.setdefault((name, spec.fill, way), ([], [], [], [], []))
         w.append(spec.omega)
         rows.append(r.rao)
         settled.append(bool(r.settled))
-    for k, (w, rows, *settled) in list(curves.items()):
-        curves[k] = (np.asarray(w), np.asarray(rows), np.asarray(settled[0] if settled else [True] * len(w), bool))
+        states.append(r.state)
+        unc.append(r.uncertainty if r.uncertainty is not None else np.full(6, np.nan))
+    for k, (w, rows, *more) in list(curves.items()):
+        settled, states, unc = more if more else ([True] * len(w), ["settled"] * len(w), np.zeros((len(w), 6)))
+        curves[k] = (np.asarray(w), np.asarray(rows), np.asarray(settled, bool), list(states), np.asarray(unc, float))
     implausible = [(s.key, r.implausible) for s, r in zip(specs, results) if r.implausible]
     a = case.simulation.wave_amplitude if amplitude is None else amplitude
     hs = {s.hs for s in specs if isinstance(s, MultisineSpec)}
@@ -156,26 +159,31 @@ def write_outputs(case, curves, fills, out, headings, waves=None, cells=None):
                             tank_marks(case, fill, heading),
                             f"{case.name}: {label} RAO, {name} seas, filling {100 * fill:.0f} %", dofs=(dof,))
             lines.append(str(png))
-            for way, (w, r, settled) in sel.items():
+            for way, (w, r, settled, *more) in sel.items():
                 amp = np.degrees(np.abs(r[:, dof]))
+                states, unc = more if more else (["settled"] * len(w), np.zeros((len(w), 6)))
+                unc = np.degrees(unc[:, dof])
                 _, a, hs = waves.get(way, ("", "", ""))
                 vof = grid if "VOF" in way else ""
-                for wi, ai, ri, si in zip(w, amp, r[:, dof], settled):
-                    all_rows.append([name, fill, way, wi, ai, math.degrees(np.angle(ri)), bool(si), a, hs, vof])
+                for wi, ai, ri, si, st, ui in zip(w, amp, r[:, dof], settled, states, unc):
+                    all_rows.append([name, fill, way, wi, ai, math.degrees(np.angle(ri)), bool(si), st, ui, a, hs, vof])
                 peaks, troughs = peaks_and_troughs(w, amp)
                 for kind, items in (("peak", peaks), ("trough", troughs)):
                     for wi, ai, dw in items:
-                        table.append([name, label, fill, way, kind, wi, ai, peak_settled(w, settled, wi), dw, a, hs,
-                                      vof])
-    # settled: the run's Fourier windows agreed within 1 % before its max_duration; where they did
-    # not (a beating run) the amplitude is that of its last window, one value within the range
-    # the last windows span. A peak is the largest sample (its frequency within omega_resolution).
+                        k = int(np.argmin(np.abs(w - wi)))
+                        table.append([name, label, fill, way, kind, wi, ai, peak_settled(w, settled, wi), states[k],
+                                      unc[k], dw, a, hs, vof])
+    # settled: the run has its answer within the tolerance (hybrid.settling: its windows agree, or
+    # the mean of a beating run is known to it); state says what kind of answer it is and the
+    # uncertainty how far it may be (95 % for a mean). A peak is the largest sample (its frequency
+    # within omega_resolution).
     tail = ["wave_amplitude_m", "hs_m", "vof_cells"]
     write_csv(out / "curves.csv", ["seas", "fill", "way", "omega_rad_s", "amplitude_deg_per_m", "phase_deg", "settled",
-                                   *tail], all_rows, [None, "g", None, ".5g", ".6g", ".4g", None, "g", "g", None])
+                                   "state", "uncertainty_deg_per_m", *tail], all_rows,
+              [None, "g", None, ".5g", ".6g", ".4g", None, None, ".3g", "g", "g", None])
     write_csv(out / "peaks.csv", ["seas", "dof", "fill", "way", "kind", "omega_rad_s", "amplitude_deg_per_m", "settled",
-                                  "omega_resolution_rad_s", *tail], table,
-              [None, None, "g", None, None, ".4f", ".4f", None, ".4f", "g", "g", None])
+                                  "state", "uncertainty_deg_per_m", "omega_resolution_rad_s", *tail], table,
+              [None, None, "g", None, None, ".4f", ".4f", None, None, ".3g", ".4f", "g", "g", None])
     return lines, table
 
 
@@ -184,13 +192,13 @@ def table_lines(table):
     out = [f"{'seas':5s} {'dof':5s} {'fill':>5s} {'way':10s} {'kind':6s} {'omega':>7s} {'deg/m':>7s}  "
            f"{'omega within':s}"]
     unsettled = False
-    for seas, dof, fill, way, kind, w, a, settled, dw, *_ in table:
+    for seas, dof, fill, way, kind, w, a, settled, state, unc, dw, *_ in table:
         unsettled |= not settled
         out.append(f"{seas:5s} {dof:5s} {100 * fill:4.0f}% {way:10s} {kind:6s} {w:7.3f} {a:7.3f}  +-{dw:.3f}"
-                   f"{'' if settled else ' *'}")
+                   f"{'' if settled else f' * {state}, +- {unc:.2g} deg/m'}")
     if unsettled:
-        out.append("* from runs that did not settle within their longest duration: the amplitude of the last "
-                   "Fourier window of a run still beating")
+        out.append("* from runs without their answer within the tolerance by their longest duration: beating "
+                   "(the mean of its windows, +- its 95 % interval) or growing (its last window)")
     return out
 
 

@@ -51,8 +51,15 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, t
                     desc="RAO (time domain)")
     return omegas, np.array([r.rao for r in res]), None, {
         "unsettled": [r.omega for r in res if not r.settled],
+        "unsettled_states": [r.state for r in res if not r.settled],
+        "states": [r.state for r in res], "uncertainty": np.array([_uncertainty(r) for r in res]),
         "implausible": [(f"at omega = {r.omega:.4g} rad/s", r.implausible) for r in res if r.implausible],
         "settled": np.array([bool(r.settled) for r in res]), "amplitude": res[0].amplitude}
+
+
+def _uncertainty(r):
+    """(6,) a regular run's uncertainty of |RAO| per metre (NaN for a record made before runs kept one)."""
+    return np.full(6, np.nan) if r.uncertainty is None else np.asarray(r.uncertainty, float)
 
 
 def way_name(domain, model):
@@ -76,18 +83,24 @@ def write_curve(out, setup, omegas, rao, coherence, heading_deg, domain, title, 
     if coherence is not None:
         header += [f"{d}_coherence" for d in DOFS]
         rows = [row + list(c) for row, c in zip(rows, coherence)]
-    header += ["settled", "wave_amplitude_m", "hs_m", "vof_cells"]
-    rows = [row + [bool(s), amplitude, hs, grid] for row, s in zip(rows, settled)]
+    i = 4 if plane_for_heading(heading_deg) == "longitudinal" else 3    # the DOF the VOF sections' plane follows
+    states = notes.get("states") or ["settled"] * len(omegas)
+    unc = notes.get("uncertainty")
+    unc = np.zeros(len(omegas)) if unc is None else np.degrees(np.asarray(unc)[:, i])
+    header += ["settled", "state", f"{DOFS[i]}_uncertainty_deg_per_m", "wave_amplitude_m", "hs_m", "vof_cells"]
+    rows = [row + [bool(s), st, u, amplitude, hs, grid] for row, s, st, u in zip(rows, settled, states, unc)]
     csv = out / "rao.csv"
-    write_csv(csv, header, rows, [None] * (len(header) - 4) + [None, "g", "g", None])
+    write_csv(csv, header, rows, [None] * (len(header) - 6) + [None, None, ".3g", "g", "g", None])
     detail = ", ".join(filter(None, [f"VOF {cells[0]} x {cells[1]} cells" if cells else "",
                                      f"a = {amplitude:g} m" if amplitude != "" else "",
                                      f"Hs {hs:g} m" if hs != "" else "", "linear" if domain == "freq" else ""]))
     way = way_name(domain, setup.model)
     marks = tank_marks(setup.case, setup.fill, heading_deg) if setup.model in ("linear", "vof") else []
-    png = plot_raos(out / "rao.png", {curve_label(way, detail, settled): (omegas, rao, settled)}, heading_deg, marks,
+    full_unc = notes.get("uncertainty")
+    full_unc = np.zeros((len(omegas), 6)) if full_unc is None else np.asarray(full_unc)
+    png = plot_raos(out / "rao.png", {curve_label(way, detail, settled): (omegas, rao, settled, states, full_unc)},
+                    heading_deg, marks,
                     title)
-    i = 4 if plane_for_heading(heading_deg) == "longitudinal" else 3    # the DOF the VOF sections' plane follows
     amp = np.degrees(np.abs(rao[:, i]))
     k = int(np.argmax(amp))
     lines = [f"{way} ({detail}): {DOFS[i]} RAO maximum {amp[k]:.3f} deg/m at {omegas[k]:.3f} rad/s"
@@ -98,6 +111,7 @@ def write_curve(out, setup, omegas, rao, coherence, heading_deg, domain, title, 
                      + ("; ".join(f"{v:.3f} deg/m at {w:.3f} +- {dw:.3f} rad/s" for w, v, dw in items)
                         or "none inside the range"))
     if not settled.all():
-        lines.append(f"{int((~settled).sum())} of {len(settled)} runs did not settle (settled = 0 in rao.csv; "
-                     "hollow in rao.png)")
+        kinds = ", ".join(f"{states.count(k)} {k}" for k in ("beating", "growing", "short") if k in states)
+        lines.append(f"{int((~settled).sum())} of {len(settled)} runs have no answer within the tolerance ({kinds}; "
+                     "settled = 0 in rao.csv, hollow in rao.png; the state and uncertainty columns say how far)")
     return lines, [png, csv]

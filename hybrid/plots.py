@@ -69,9 +69,10 @@ def way_colour(label):
 
 
 def plot_raos(path, curves, heading_deg, marks=(), title="", dofs=None):
-    """RAO amplitudes (m/m, deg/m). curves: {label: (omega, rao (n, 6)[, settled (n,) bool])}, each in
-    its way's colour (WAY_COLOURS, by the label's first words), the points of runs that did not
-    settle drawn hollow (the label should say how many); marks: frequencies to mark (tank natural
+    """RAO amplitudes (m/m, deg/m). curves: {label: (omega, rao (n, 6)[, settled (n,) bool[, states,
+    uncertainty (n, 6)]])}, each in its way's colour (WAY_COLOURS, by the label's first words), the
+    points of runs without their answer drawn hollow with their uncertainty as an error bar (the
+    label should say how many); marks: frequencies to mark (tank natural
     frequencies), as (omega, label); dofs: default those the heading excites."""
     if dofs is None:
         beam = abs(math.sin(math.radians(heading_deg))) > 0.7
@@ -87,6 +88,11 @@ def plot_raos(path, curves, heading_deg, marks=(), title="", dofs=None):
             if settled and not np.all(settled[0]):
                 off = ~np.asarray(settled[0], bool)
                 ax.plot(np.asarray(w)[off], amp[off], "o", ms=6, mfc="white", mec=line.get_color())
+                if len(settled) >= 3:
+                    unc = scale * np.asarray(settled[2], float)[off, i]
+                    ok = np.isfinite(unc)
+                    ax.errorbar(np.asarray(w)[off][ok], amp[off][ok], yerr=unc[ok], fmt="none", capsize=2,
+                                ecolor=line.get_color(), lw=0.8)
         for w0, lab in marks:
             ax.axvline(w0, color="0.6", lw=0.8, ls="--")
             ax.text(w0, ax.get_ylim()[1] * 0.95, lab, rotation=90, fontsize=7, va="top", ha="right", color="0.4")

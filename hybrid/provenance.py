@@ -19,7 +19,7 @@ import numpy as np
 
 # Bump when a change to the physics or numerics changes a result (not for speed-ups that give
 # the same answers to the bit): every stored run made before is then recomputed.
-SOLVER_VERSION = "2026.12-1"
+SOLVER_VERSION = "2026.12-2"    # -2: runs end by hybrid.settling (state, mean of a beating run)
 
 # fields of the parsed case that no run reads (where the file is, what it is called, the
 # fillings `hybrid compare` iterates over: every run names its own filling)

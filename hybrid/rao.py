@@ -2,10 +2,9 @@
 run, the window-to-window test of whether it has settled, the cross-spectral estimate of an
 irregular or multisine run, and the peaks and troughs of a curve. Nothing here runs a simulation.
 
-Regular waves: a least-squares fit of c0 + c1 t + Re(X exp(i w t)) to each DOF over the last whole
-periods (c1 takes the slow drift of the unrestrained surge, sway and yaw); a run has settled when
-the fit over the last window and over the window before agree within 1 % for every DOF that
-responds (hybrid.runs.run_regular extends it until they do, or its maximum duration).
+Regular waves: a least-squares fit of c0 + c1 t + Re(X exp(i w t)) to each DOF over whole periods
+(c1 takes the slow drift of the unrestrained surge, sway and yaw); when a run has its answer, and
+what kind of answer it is, is hybrid.settling's.
 """
 from __future__ import annotations
 
@@ -49,20 +48,6 @@ def responding(X, tol=0.01):
         g = list(group)
         out[g] = a[g] > tol * max(a[g].max(), 1e-300)
     return out
-
-
-def window_change(x_last, x_prev, omega, amplitude, g=9.81, floor=0.05):
-    """The largest window-to-window change of a responding DOF, relative to its amplitude or, if
-    larger, to `floor` of the wave's own scale: the amplitude for translations, the deep-water wave
-    slope k a = omega^2 a / g for rotations. Without the floor a DOF the wave hardly moves never
-    settles to 1 % of itself: in beam seas the FPSO's yaw (2-4 % of the roll, 0.02 k a, driven
-    by the difference between its two tanks) kept changing 13-200 % window to window, and held
-    runs whose roll had settled to 0.2 % to their maximum duration."""
-    k = omega**2 / g
-    scale = np.array([amplitude] * 3 + [k * amplitude] * 3)
-    mask = responding(x_last)
-    den = np.maximum(np.abs(x_last), floor * scale)
-    return float(np.max(np.abs(x_last - x_prev)[mask] / den[mask]))
 
 
 PEAK_PROMINENCE = 0.01       # of the curve's largest value: a peak or trough must stand out by this much

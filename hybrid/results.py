@@ -35,18 +35,27 @@ class RegularResult:
     provenance: dict | None = None   # hybrid.provenance.Provenance.to_json(), once stored
     implausible: str | None = None   # why the motion is beyond what linear theory allows (rao.implausible)
     frames: object = None            # hybrid.frames.Frames of the VOF sections, when asked for (not stored in JSON)
-    analysed_from: float | None = None   # s: the two Fourier windows that judge settling start here
+    analysed_from: float | None = None   # s: the answer rests on the record from here to its end
+    state: str = "settled"           # hybrid.settling.STATES: settled, beating, growing or short
+    uncertainty: np.ndarray | None = None   # (6,) of |rao|, per metre (rad/m for rotations): 95 % for a mean
+    band: np.ndarray | None = None   # (6,) half range the windows swing by, per metre
+    growth_per_period: float = 0.0   # relative, of the DOF that grows fastest (state growing)
+    nearest_mode: float | None = None   # rad/s: the coupled system's free mode nearest omega (linear tanks)
 
     _JSON = {"omega": "omega_rad_s", "amplitude": "amplitude_m", "heading_deg": "heading_deg",
              "settled": "settled", "change": "window_change", "duration": "duration_s",
-             "wall_time": "wall_time_s", "implausible": "implausible", "analysed_from": "analysed_from_s"}
+             "wall_time": "wall_time_s", "implausible": "implausible", "analysed_from": "analysed_from_s",
+             "state": "state", "growth_per_period": "growth_per_period", "nearest_mode": "nearest_mode_rad_s"}
+    _ARRAYS = {"uncertainty": "uncertainty_per_m", "band": "band_per_m"}
 
     def to_json(self):
         return {"omega_rad_s": self.omega, "amplitude_m": self.amplitude, "heading_deg": self.heading_deg,
                 "rao_real": self.rao.real.tolist(), "rao_imag": self.rao.imag.tolist(), "settled": self.settled,
                 "window_change": self.change, "duration_s": self.duration, **(self.cost or {}),
                 "wall_time_s": self.wall_time, "implausible": self.implausible, "analysed_from_s": self.analysed_from,
-                **_stored(self)}
+                "state": self.state, "growth_per_period": self.growth_per_period, "nearest_mode_rad_s": self.nearest_mode,
+                **{k: None if getattr(self, a) is None else np.asarray(getattr(self, a), float).tolist()
+                   for a, k in self._ARRAYS.items()}, **_stored(self)}
 
     @property
     def cpu_time(self):
@@ -60,12 +69,26 @@ class RegularResult:
             amp = abs(self.rao[i]) * (180 / math.pi if i in ROTATIONS else 1.0)
             unit = "deg/m" if i in ROTATIONS else "m/m"
             out.append(f"  {d:5s} {amp:10.4g} {unit:5s} phase {math.degrees(np.angle(self.rao[i])):7.1f} deg")
-        judged = (f"window-to-window change {100 * self.change:.3f} %" if math.isfinite(self.change) else
-                  "too short to judge: the run holds less than two Fourier windows after its ramp")
-        out.append(f"settled: {self.settled} ({judged}), {self.duration:.0f} s simulated in {self.wall_time:.1f} s")
+        out.append(f"{self.state_text()}; {self.duration:.0f} s simulated in {self.wall_time:.1f} s")
         if self.implausible:
             out.append(f"IMPLAUSIBLE: {self.implausible}; beyond linear theory by a wide margin: not an answer")
         return out
+
+    def state_text(self):
+        """What kind of answer the run has (hybrid.settling), in words, with the roll's uncertainty."""
+        u = "" if self.uncertainty is None else f" +- {math.degrees(self.uncertainty[3]):.2g} deg/m"
+        if self.state == "settled":
+            return f"settled: its last windows agree within the tolerance, the last two to {100 * self.change:.3f} % (roll{u})"
+        if self.state == "short":
+            return ("not settled, too short to judge: the run holds less than two Fourier windows after its ramp, or "
+                    "two or three that disagree")
+        if self.state == "beating":
+            b = "" if self.band is None else f", its windows swing by +- {math.degrees(self.band[3]):.2g} deg/m"
+            return (f"beating about a stable mean{'' if self.settled else ' (not yet known to the tolerance)'}: "
+                    f"roll{u} (95 % interval of the mean{b})")
+        mode = f"; nearest free mode of the coupled system {self.nearest_mode:.3f} rad/s" if self.nearest_mode else ""
+        return (f"still growing, {100 * self.growth_per_period:+.2f} % per wave period: no steady answer yet, "
+                f"the last window's roll given{mode}")
 
     def plot(self, png, title):
         """The run's time histories (motions, wave, tank loads and probes) as a PNG; its path."""
@@ -156,7 +179,7 @@ def _from_json(d):
     """The record a stored JSON dict holds; KeyError / TypeError / ValueError if it is not one."""
     cls = IrregularResult if "coherence" in d else RegularResult
     kw = {f: d[k] for f, k in cls._JSON.items() if k in d}      # a required one missing: TypeError below
-    kw.update({f: np.asarray(d[k], float) for f, k in getattr(cls, "_ARRAYS", {}).items()})
+    kw.update({f: np.asarray(d[k], float) for f, k in getattr(cls, "_ARRAYS", {}).items() if d.get(k) is not None})
     kw["rao"] = np.asarray(d["rao_real"], float) + 1j * np.asarray(d["rao_imag"], float)
     taken = set(cls._JSON.values()) | set(getattr(cls, "_ARRAYS", {}).values()) | {"rao_real", "rao_imag"}
     kw["spec"], kw["provenance"] = d.get("spec"), d.get("provenance")

@@ -10,7 +10,8 @@ import math
 import numpy as np
 
 from . import frequency
-from .rao import cross_spectral_rao, implausible, window_change, window_fits
+from . import settling
+from .rao import cross_spectral_rao, implausible
 from .results import IrregularResult, RegularResult
 from .setup import Setup, linear_response
 from .frames import Frames
@@ -44,7 +45,7 @@ def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, tank_
     return x, loads0
 
 
-def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=0.01, progress=None,
+def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=settling.SETTLE_REL, progress=None,
                 plane="transverse", max_duration=None, start="rest", frames=None, key=None):
     """One regular-wave run, extended until the Fourier amplitudes have settled. plane: of the VOF
     tank sections (transverse for beam seas, longitudinal for head seas). start: "rest" (the wave
@@ -65,7 +66,7 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     if start == "periodic":
         x0, loads0 = periodic_start(setup, tanks, omega, amplitude, heading_deg, dt)
         periodic = (omega, x0)
-    max_duration = sim.max_duration if max_duration is None else max_duration
+    limit, max_duration = duration_limits(setup, omega, heading_deg, start, max_duration)
     inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
               **setup.inputs(), "start": start, "max_duration_s": max_duration, "case": str(setup.case.path),
               **({"run_key": key} if key else {})}
@@ -76,28 +77,41 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
         duration = min(ramp + max(20 * T, 150.0), max_duration)
     else:                         # two windows: what must die out is the linear model's error alone
         duration = min(2 * sim.fit_periods * T, max_duration)
-    settled, change = False, math.inf
     while True:
         h = run.run(duration, progress)
-        x_last, x_prev = window_fits(h["t"], h["x"], omega, sim.fit_periods)
-        change = window_change(x_last, x_prev, omega, amplitude, setup.case.g)
-        if h["t"][-1] - ramp < 2 * sim.fit_periods * T - 1e-6 * T:
-            change = math.inf         # two windows after the ramp are what judges it: without them, nothing is settled
-        if change <= tol:
-            settled = True
+        reading = settling.read(h["t"], h["x"], omega, amplitude, sim.fit_periods, since=ramp, rel=tol)
+        # a run still growing goes on to the cap; a beating one until its later half holds two
+        # turns of the beat it shows (Reading.needs), within the cap
+        end = max_duration if reading.state == "growing" else min(max(limit, ramp + reading.needs()), max_duration)
+        if reading.done or duration >= end:
             break
-        if duration >= max_duration:
-            break
-        duration = min(duration + 2 * sim.fit_periods * T, max_duration)
-    rao = x_last / amplitude
+        duration = min(duration + 2 * sim.fit_periods * T, end)
+    rao = reading.x / amplitude
     cost = run.timing_attrs()
     why = implausible(rao, linear_response(setup, [omega], heading_deg)[0],
                       [float(np.max(np.abs(h["x"][:, i]))) for i in (3, 4)])
-    rec.flush(complete=True, settled=settled, window_change=change, rao_real=rao.real, rao_imag=rao.imag,
-              implausible=why or "", **cost)
-    return RegularResult(omega, amplitude, heading_deg, rao, settled, change, float(h["t"][-1]), run.wall_time, h,
-                         cost, implausible=why, frames=rec.frames,
-                         analysed_from=max(float(h["t"][-1]) - 2 * sim.fit_periods * T, float(h["t"][0])))
+    state = reading.record(amplitude)
+    rec.flush(complete=True, rao_real=rao.real, rao_imag=rao.imag, implausible=why or "", **state, **cost)
+    return RegularResult(omega, amplitude, heading_deg, rao, reading.done, reading.change, float(h["t"][-1]),
+                         run.wall_time, h, cost, implausible=why, frames=rec.frames,
+                         analysed_from=max(float(h["t"][-1]) - reading.analysed_periods * T, float(h["t"][0])),
+                         state=reading.state, uncertainty=reading.uncertainty / amplitude, band=reading.band / amplitude,
+                         growth_per_period=reading.growth_per_period,
+                         nearest_mode=settling.nearest(omega, setup.free_modes(heading_deg)))
+
+
+def duration_limits(setup: Setup, omega, heading_deg=90.0, start="rest", max_duration=None):
+    """(s, s): how long a regular run goes on before it has its answer, and how long if it is still
+    growing then. Given (--max-duration), that for both; else what the run must resolve
+    (hybrid.settling.max_duration_for: eight windows, and per free mode of the coupled system the
+    shorter of its decay and three beats with the wave, the longest over the modes) and, for a run
+    still growing, the case's max_duration, which caps both."""
+    if max_duration is not None:
+        return max_duration, max_duration
+    sim = setup.case.simulation
+    ramp = sim.ramp_periods * 2 * math.pi / omega if start == "rest" else 0.0
+    return (settling.max_duration_for(omega, sim.fit_periods, setup.free_modes(heading_deg), sim.max_duration, ramp),
+            sim.max_duration)
 
 
 def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_deg=90.0, duration=3600.0, seed=1,

@@ -60,6 +60,42 @@ class Setup:
         return build_tanks(self.case, self.fill, self.model, tank_damping_ratio=self.tank_damping_ratio, cells=self.vof_cells,
                            plane=plane, max_substep=self.vof_max_substep)
 
+    def free_modes(self, heading_deg=90.0):
+        """[(rad/s, damping ratio)]: the free modes of the coupled ship and tanks that a wave from
+        heading_deg excites, as the peaks of linear theory's heave, roll and pitch RAOs (linear
+        tanks in place of VOF sections) on 300 frequencies over the database's range, each with the
+        damping ratio of its width at 1 - 1/sqrt(2) of its prominence below the top (scipy.signal.peak_widths:
+        about the half-power width, narrower on a sloping background; a DOF that hardly responds,
+        below 1 % of the largest of its kind, is left out); and the tanks' first sloshing mode in
+        the plane the heading excites, a trough of the ship's RAO, damped as the linear tanks are
+        (a VOF section as undamped: what it dissipates is not known before it runs). Computed once
+        per heading."""
+        import numpy as np
+        from scipy.signal import find_peaks, peak_widths
+
+        cache = self.__dict__.setdefault("_free_modes", {})
+        if heading_deg not in cache:
+            w_db = self.ship.database.omega
+            w = np.linspace(max(w_db.min(), 0.1), w_db.max(), 300)
+            a = np.abs(linear_response(self, w, heading_deg))
+            rot = max(a[:, 3:5].max(), 1e-300)
+            modes = {}
+            for d in (2, 3, 4):
+                if d > 2 and a[:, d].max() < 0.01 * rot:
+                    continue
+                ks, _ = find_peaks(a[:, d], prominence=0.01 * a[:, d].max())
+                widths = peak_widths(a[:, d], ks, rel_height=1 - 2**-0.5)[0] * (w[1] - w[0]) if len(ks) else []
+                for k, width in zip(ks, widths):
+                    modes[round(float(w[k]), 4)] = float(width / (2 * w[k]))
+            if self.model in ("linear", "vof"):
+                plane = 0 if plane_for_heading(heading_deg) == "transverse" else 1
+                zeta = (self.tank_damping_ratio if self.tank_damping_ratio is not None else
+                        self.case.tank_model.tank_damping_ratio) if self.model == "linear" else 0.0
+                for tk in build_tanks(self.case, self.fill, "linear"):
+                    modes[round(float(tk.natural_frequencies[plane]), 4)] = float(zeta)
+            cache[heading_deg] = sorted(modes.items())
+        return cache[heading_deg]
+
     def inputs(self):
         """What made this setup's ship and tanks, as a run file records it (HDF5 attributes)."""
         d = {"tank_model": self.model, "fill": -1.0 if self.fill is None else self.fill,

@@ -68,7 +68,7 @@ def test_run_writes_history_and_plot(coarse_fpso, tmp_path, capsys):
     assert main(["run", str(case.path), "--omega", "0.6", "--fill", "0.18", "--tank", "linear", "--out", str(out),
                  "--plot", "--quiet"]) == 0
     text = capsys.readouterr().out
-    assert "roll" in text and "deg/m" in text and "settled: True" in text
+    assert "roll" in text and "deg/m" in text and "settled: its last windows agree" in text
     with h5py.File(out) as h:
         assert h.attrs["input_omega_rad_s"] == 0.6 and h["t"].shape[0] == h["x"].shape[0] > 1000
         assert h.attrs["probes"] == "aft_eta_port_m,aft_eta_aft_m,fore_eta_port_m,fore_eta_aft_m"
@@ -98,12 +98,22 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     assert implausible == []                  # 1 m waves: every run within what linear theory allows
     assert sorted(p.split("/")[-1] for p in pngs) == ["pitch_head_fill56.png", "roll_beam_fill56.png"]
     lines = (tmp_path / "curves.csv").read_text().splitlines()
-    assert lines[0] == "seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg,settled,wave_amplitude_m,hs_m,vof_cells"
+    assert lines[0] == ("seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg,settled,state,uncertainty_deg_per_m,"
+                        "wave_amplitude_m,hs_m,vof_cells")
     rows = [ln.split(",") for ln in lines[1:]]
     # every row says what made it: the regular runs' 1 m amplitude, the multisine's Hs, the VOF grid
-    assert {r[7] for r in rows if r[2] in ("TD linear", "TD VOF")} == {"1"}
-    assert {(r[7], r[8]) for r in rows if r[2] == "TD VOF multisine"} == {("", "4")}
-    assert {r[9] for r in rows if "VOF" in r[2]} == {"24x17"} and {r[9] for r in rows if "VOF" not in r[2]} == {""}
+    assert {r[9] for r in rows if r[2] in ("TD linear", "TD VOF")} == {"1"}
+    assert {(r[9], r[10]) for r in rows if r[2] == "TD VOF multisine"} == {("", "4")}
+    assert {r[11] for r in rows if "VOF" in r[2]} == {"24x17"} and {r[11] for r in rows if "VOF" not in r[2]} == {""}
+    # a run's state is its record's, and one with its answer is settled or a beating run's known mean
+    states = {(round(r["omega_rad_s"], 5), r["spec"]["model"], r["spec"]["heading_deg"]): r["state"]
+              for r in records if "state" in r} if (records := [json.loads(p.read_text()) for p in
+                                                                (tmp_path / "runs").glob("*.json")]) else {}
+    for r in rows:
+        if r[2] in ("TD linear", "TD VOF"):
+            st = states[(round(float(r[3]), 5), "linear" if r[2] == "TD linear" else "vof",
+                         90.0 if r[0] == "beam" else 180.0)]
+            assert r[7] == st and (r[6] == "0" or st in ("settled", "beating"))
     # the frequency-domain and multisine curves are settled by nature; a run's flag is its record's
     assert {r[6] for r in rows if r[2] in ("FD frozen", "FD linear", "TD VOF multisine")} == {"1"}
     records = [json.loads(p.read_text()) for p in (tmp_path / "runs").glob("*.json")]
@@ -129,7 +139,8 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     for w, a in td.items():
         assert abs(a - fd[round(w, 5)]) < 0.02 * peak, (w, a, fd[round(w, 5)])
     assert (tmp_path / "peaks.csv").read_text().startswith(
-        "seas,dof,fill,way,kind,omega_rad_s,amplitude_deg_per_m,settled,omega_resolution_rad_s")
+        "seas,dof,fill,way,kind,omega_rad_s,amplitude_deg_per_m,settled,state,uncertainty_deg_per_m,"
+        "omega_resolution_rad_s")
 
 
 def test_rao_multisine_one_run_matches_frequency_domain(coarse_fpso, tmp_path, capsys):

@@ -157,7 +157,7 @@ def test_a_run_too_short_to_judge_is_not_settled(coarse_fpso, tmp_path, capsys):
     assert main(["run", str(case.path), "--omega", "0.6", "--fill", "0.18", "--tank", "linear", "--quiet",
                  "--max-duration", "0.5", "--out", str(out)]) == 0
     printed = capsys.readouterr().out
-    assert "settled: False (too short to judge" in printed
+    assert "not settled, too short to judge" in printed
     with h5py.File(out) as h:
         assert not h.attrs["settled"] and h.attrs["input_max_duration_s"] == 0.5
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from hybrid.rao import harmonic_fit, responding, window_change, window_fits
+from hybrid.rao import harmonic_fit, responding, window_fits
 from hybrid.waves import IrregularWave, RegularWave, jonswap, ramp
 from irf import HydroDatabase
 
@@ -31,20 +31,6 @@ def test_window_fits_see_a_transient():
 def test_responding_ignores_dofs_at_round_off():
     X = np.array([1e-17, 0.5, 1.0, 0.02, 1e-18, 1e-4])
     assert responding(X).tolist() == [False, True, True, True, False, False]
-
-
-def test_window_change_is_relative_to_the_dof_or_the_wave_slope():
-    """Beam seas at 1 rad/s, 1 m waves (slope k a = 0.102 rad): a yaw of 0.001 rad (1 % of the
-    wave slope, 5 % of the roll) changing by half is judged on 5 % of the slope, 0.0049 rad, not
-    on itself; a settled roll changing 0.5 % is judged on itself."""
-    w, a = 1.0, 1.0
-    last = np.array([0.0, 0.5, 0.3, 0.02, 0.0, 0.001])
-    prev = last * np.array([1.0, 1.0, 1.0, 1.005, 1.0, 1.5])
-    slope = w**2 / 9.81
-    assert window_change(last, prev, w, a) == pytest.approx(0.0005 / (0.05 * slope))
-    assert window_change(last, prev, w, a, floor=0.0) == pytest.approx(0.5)
-    prev[3], prev[5] = 0.02 * 1.02, 0.001                     # the roll itself: 2 % of 0.02 rad
-    assert window_change(last, prev, w, a) == pytest.approx(0.02)
 
 
 def test_ramp_is_smooth_and_reaches_one():
