@@ -114,7 +114,11 @@ def report(out, duration, cpu=None, limits=None):
               f"{'':14s} | {ts_o:5.0f} {str(ok_o):5s} {v_o:.4f} {100 * (v_o / v_ref - 1):+6.1f} %{'':7s} | "
               f"{ts_n:5.0f} {r.state:8s} {v_n:.4f} +- {u_n:.4f} {100 * (v_n / v_ref - 1):+6.1f} %{'':9s} | "
               f"{cpu_s * ts_o / t[-1]:5.0f} {cpu_s * ts_n / t[-1]:5.0f}")
-        rows.append((omega, ref, (ts_o, ok_o, v_o), (ts_n, r)))
+        rows.append((omega, ref, (ts_o, ok_o, v_o), (ts_n, r), cpu_s, cpu_s * ts_o / t[-1], cpu_s * ts_n / t[-1]))
+    if rows:
+        before, after = sum(r[5] for r in rows), sum(r[6] for r in rows)
+        print(f"CPU of the {len(rows)} runs: before {before:.0f} s, after {after:.0f} s ({100 * (after / before - 1):+.0f} %); "
+              f"the {duration:.0f} s records {sum(r[4] for r in rows):.0f} s")
     return rows
 
 
