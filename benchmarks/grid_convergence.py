@@ -58,8 +58,9 @@ PEAK_TOL = GRID_PEAK_REL        # of the converged estimate (hybrid.settling: tw
 TROUGH_TOL = GRID_TROUGH_DEG_PER_M   # deg/m
 FORCED = (0.18, 0.57, 30)       # filling, rad/s, periods
 # where the three grids up to 192 x 136 did not give an estimate (18 %: observed orders 0.44 and
-# out of range), the reference runs go one grid further (held sub-step: a refinement in space)
-REFINED = {(0.18, 0.51): (384, 272), (0.18, 0.60): (384, 272)}
+# out of range; 37 %, 0.72 rad/s: 0.30 on the study run again at 6f0f0ab), the reference runs go
+# one grid further (held sub-step: a refinement in space)
+REFINED = {(0.18, 0.51): (384, 272), (0.18, 0.60): (384, 272), (0.37, 0.72): (384, 272)}
 
 
 def grid(s):
