@@ -11,6 +11,7 @@ the liquid is 40 % of the displacement (seed 002 eqs 26-27).
 from __future__ import annotations
 
 import math
+import os
 import time
 from pathlib import Path
 
@@ -22,13 +23,34 @@ from irf import DOFS
 from .ship import CumminsIntegrator, Ship
 
 
-def coupling_step(tanks, dt, s0, guess, trial_with, commit_with):
+# Threads a run advances its VOF sections on, side by side (each section's sub-steps are numba
+# kernels that release the GIL; the sections share nothing). None: one a section, up to the
+# machine's cores; a sweep's worker processes set 1, the cores being the processes'. The
+# environment's HYBRID_TANK_THREADS sets it for a command (1: one after the other).
+TANK_THREADS = int(os.environ["HYBRID_TANK_THREADS"]) if os.environ.get("HYBRID_TANK_THREADS", "").isdigit() else None
+
+
+def tank_pool(tanks):
+    """A thread pool for advancing `tanks` side by side, or None (one VOF section, or one thread)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    vof = sum(getattr(tk, "kind", None) == "vof" for tk in tanks)
+    n = min(vof, os.cpu_count() or 1) if TANK_THREADS is None else min(vof, TANK_THREADS)
+    return ThreadPoolExecutor(n, thread_name_prefix="tank") if n > 1 else None
+
+
+def coupling_step(tanks, dt, s0, guess, trial_with, commit_with, pool=None):
     """One step of the staggered scheme above, for any ship integrator: trial_with(load) -> the
     ship's state at t + dt under the tanks' total load extrapolated to the step's end (guess);
-    every tank advanced from s0 under that predicted motion; commit_with(load) solves the ship's
-    step again with the tanks' new total load and commits it. Returns the tanks' loads (n, 6)."""
+    every tank advanced from s0 under that predicted motion (on `pool`'s threads if given: the
+    tanks are independent over the step, so the answer is the same to the bit); commit_with(load)
+    solves the ship's step again with the tanks' new total load and commits it. Returns the
+    tanks' loads (n, 6)."""
     trial = trial_with(guess)
-    loads = np.array([tank.advance(dt, s0, trial) for tank in tanks])
+    if pool is not None:
+        loads = np.array(list(pool.map(lambda tank: tank.advance(dt, s0, trial), tanks)))
+    else:
+        loads = np.array([tank.advance(dt, s0, trial) for tank in tanks])
     commit_with(loads.sum(axis=0))
     return loads
 
@@ -192,6 +214,7 @@ class CoupledRun:
         # where run()'s wall time goes: the tanks' advance, the ship (wave force, Cummins steps with the
         # radiation memory), the recorder; the rest of run() is the loop itself
         self.timing = {"tanks_s": 0.0, "ship_s": 0.0, "record_s": 0.0}
+        self._pool = tank_pool(self.tanks)
 
     def _probe_values(self):
         return [v for tank in self.tanks for v in tank.probes().values()]
@@ -227,7 +250,7 @@ class CoupledRun:
                 integ.commit(integ.step(f_wave + load))
 
             guess = (2.0 * self._loads[-1] - self._loads[-2]).sum(axis=0)
-            loads = coupling_step(self.tanks, self.dt, s0, guess, trial_with, commit_with)
+            loads = coupling_step(self.tanks, self.dt, s0, guess, trial_with, commit_with, self._pool)
             c1, c2 = marks
             self._loads = [self._loads[-1], loads]
         x = integ.state.x

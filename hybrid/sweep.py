@@ -250,11 +250,15 @@ NO_WORKER_WAIT_S = 60.0    # how long a Dask sweep waits for its first worker be
 
 
 def _ignore_interrupt():
-    """A pool worker leaves Ctrl-C to the client, which cancels the queue and stops the workers."""
+    """A pool worker leaves Ctrl-C to the client, which cancels the queue and stops the workers,
+    and advances its runs' tanks one after the other."""
     import signal
+
+    from . import simulate
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)     # the client's terminate() ends a worker at once
+    simulate.TANK_THREADS = 1                         # the cores are the pool's processes
 
 
 def _run_caught(args):

@@ -266,3 +266,21 @@ def test_vof_sections_started_on_the_frequency_domain_solution(coarse_fpso):
         roll = harmonic_fit(h["t"][first], h["x"][first, 3], w) / 0.1
         fd = frequency_domain(lin, [w])[0][3]
         assert abs(roll - fd) < 0.03 * peak, (w, abs(roll - fd) / peak)
+
+
+def test_the_sections_advanced_side_by_side_give_the_same_run_to_the_bit(coarse_fpso, monkeypatch):
+    """Two VOF sections (24 x 17, 18 %) advanced on two threads (hybrid.simulate.TANK_THREADS)
+    and one after the other: the same motions, loads and probes, bit for bit (the sections share
+    nothing over a coupling step)."""
+    from hybrid import simulate
+
+    case, db = coarse_fpso
+    vof = Setup.build(case, fill=0.18, model="vof", db=db, vof_cells=(24, 17))
+    runs = {}
+    for threads in (1, 2):
+        monkeypatch.setattr(simulate, "TANK_THREADS", threads)
+        r = run_regular(vof, 0.6, start="periodic", max_duration=30.0)
+        runs[threads] = r.history
+    assert len(vof.tanks()) == 2
+    for key in ("x", "tank_load", "probes"):
+        assert np.array_equal(runs[1][key], runs[2][key]), key

@@ -16,7 +16,7 @@ from numba import njit
 from .plic import rect_area, reconstruct
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _donor_area(c, nx, ny, al, x0, y0, w, h):
     if c >= 1.0:
         return w * h
@@ -25,7 +25,7 @@ def _donor_area(c, nx, ny, al, x0, y0, w, h):
     return rect_area(nx, ny, al, x0, y0, w, h)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def sweep_x(c, u, dt, dx, dy, cc, nx, ny, al, flux):
     """One x sweep. u: (n0 + 1, n1) face velocities; flux: (n0 + 1, n1) liquid area through each
     face over dt (m^2 per metre of span, + towards +x)."""
@@ -50,7 +50,7 @@ def sweep_x(c, u, dt, dx, dy, cc, nx, ny, al, flux):
             c[i, j] += -(flux[i + 1, j] - flux[i, j]) * inv + cc[i, j] * dt * (u[i + 1, j] - u[i, j]) / dx
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def sweep_y(c, v, dt, dx, dy, cc, nx, ny, al, flux):
     """One y sweep. v: (n0, n1 + 1); flux: (n0, n1 + 1), + towards +y."""
     n0, n1 = c.shape

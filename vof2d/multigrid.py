@@ -26,7 +26,7 @@ from numba import njit
 from numba.typed import List
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _coarsen(bx, by, cx, cy):
     """Galerkin coefficients of the 2 x 2 aggregates: bx (n0+1, n1), by (n0, n1+1) with the wall
     faces zero -> cx (m0+1, m1), cy (m0, m1+1)."""
@@ -41,7 +41,7 @@ def _coarsen(bx, by, cx, cy):
             cy[i // 2, j // 2] += by[i, j]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _split(a, out):
     """Cell array a, haloed (n0 + 2, n1 + 2) -> out (2, n0 + 2, ceil(n1 / 2) + 2): cell (i, j) of
     colour (i + j) % 2 at [colour, i + 1, j // 2 + 1]. Halo and padding are left as they are (zero)."""
@@ -56,7 +56,7 @@ def _split(a, out):
             o_out[k + 1] = row[2 * k + 2]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _merge(sp, a):
     """The inverse of _split."""
     n0, n1 = a.shape[0] - 2, a.shape[1] - 2
@@ -70,7 +70,7 @@ def _merge(sp, a):
             row[2 * k + 2] = o_in[k + 1]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _split_coefficients(bx, by, S):
     """S[0..4, colour] = each cell's left, right, lower and upper face coefficient and inverse
     diagonal in the colour-split storage (zero in the padding, so padded cells stay zero)."""
@@ -85,7 +85,7 @@ def _split_coefficients(bx, by, S):
             S[4, c, i + 1, k] = 1.0 / (bx[i, j] + bx[i + 1, j] + by[i, j] + by[i, j + 1])
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _setup(bxs, bys, Ss):
     """The coarse levels' coefficients from the finest's, and every level's split storage."""
     for lv in range(1, len(bxs)):
@@ -94,7 +94,7 @@ def _setup(bxs, bys, Ss):
         _split_coefficients(bxs[lv], bys[lv], Ss[lv])
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _apply(bx, by, p, out):
     """out = -div(b grad p) on the interior of the haloed arrays, as differences (a pressure of
     1e5 Pa with 1 Pa variations would lose five digits in d p - sum b p_nb); returns p.out (the
@@ -111,14 +111,14 @@ def _apply(bx, by, p, out):
     return s
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _k_lower(i, colour):
     """Offset of the other colour's lower neighbour in the split storage's row i (1-based): -1
     where this colour's cells are the even j, 0 where they are the odd."""
     return -1 if (i - 1 + colour) % 2 == 0 else 0
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _gs_colour(L, R, D, U, I, F, E, O, colour):
     """Gauss-Seidel on one colour's cells E from the other colour's O, in the split storage: the
     inner loop has unit stride (8 instead of 18 us a half-sweep at 100 x 70 with the strided loop
@@ -136,7 +136,7 @@ def _gs_colour(L, R, D, U, I, F, E, O, colour):
                            + D[i, k] * O[i, k] + U[i, k] * O[i, k + 1]) * I[i, k]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _smooth(S, F2, E2, sweeps, first):
     """sweeps red-black Gauss-Seidel sweeps, colour `first` first, in the split storage."""
     for _ in range(sweeps):
@@ -144,7 +144,7 @@ def _smooth(S, F2, E2, sweeps, first):
             _gs_colour(S[0, c], S[1, c], S[2, c], S[3, c], S[4, c], F2[c], E2[c], E2[1 - c], c)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _coarse_inverse(bx, by):
     """Inverse of the coarsest level's matrix with its first cell pinned (the same for every
     cycle of a solve, so formed once per solve)."""
@@ -172,7 +172,7 @@ def _coarse_inverse(bx, by):
     return inv
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _residual(S, F, E, R):
     """R = f - A e in the split storage, each colour's rows with unit stride (as _gs_colour)."""
     n0, m = E.shape[1] - 2, E.shape[2] - 2
@@ -186,7 +186,7 @@ def _residual(S, F, E, R):
                                        + D[i, k] * (e - O[i, k + lo]) + U[i, k] * (e - O[i, k + lo + 1]))
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _restrict_residual(S, F, E, R, fc):
     """The residual f - A e of every cell summed into its 2 x 2 aggregate's entry of the coarse
     right-hand side fc (split storage both; fc's halo and padding are left zero). The two cells
@@ -206,7 +206,7 @@ def _restrict_residual(S, F, E, R, fc):
             odd[jc // 2 + 1] = ((R0[i1, jc + 1] + R0[i2, jc + 1]) + R1[i1, jc + 1]) + R1[i2, jc + 1]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _prolong(E, ec, row, over):
     """e += over e_c of the cell's aggregate (split storage both): the coarse row in natural order
     first (row: work array), then both colours of the two fine rows from it with unit stride."""
@@ -224,7 +224,7 @@ def _prolong(E, ec, row, over):
                     Ec[i, k] += over * row[k - 1]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _vcycle(Ss, F2s, E2s, R2s, rows, cinv, n1c, sweeps, over):
     """E2s[0] = the V-cycle applied to F2s[0], all in the colour-split storage (n1c: the
     coarsest level's cells across, for the dense solve's numbering; R2s, rows: work arrays)."""
@@ -247,7 +247,7 @@ def _vcycle(Ss, F2s, E2s, R2s, rows, cinv, n1c, sweeps, over):
         _smooth(Ss[lv], F2s[lv], E2s[lv], sweeps, 1)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _zero_mean(a, n):
     a -= np.sum(a) / n                 # halo included in the sum (zeros), then the halo reset
     a[0, :] = 0.0
@@ -256,7 +256,7 @@ def _zero_mean(a, n):
     a[:, -1] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _dot(a, b):
     s = 0.0
     for i in range(a.shape[0]):
@@ -265,7 +265,7 @@ def _dot(a, b):
     return s
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _step(p, r, d, q, alpha):
     """p += alpha d, r -= alpha q; returns r.r (one pass)."""
     s = 0.0
@@ -278,7 +278,7 @@ def _step(p, r, d, q, alpha):
     return s
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _direction(z, r, d, rz_old, first):
     """z -> z - mean(z) (the preconditioned residual kept at zero mean), then d = z + beta d with
     beta = r.z / rz_old (d = z on the first pass); returns r.z. The halo stays zero."""
@@ -298,7 +298,7 @@ def _direction(z, r, d, rz_old, first):
     return rz
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _pcg(bx, by, Ss, F2s, E2s, R2s, rows, cinv, n1c, r, z, b, x0, tol, max_iter, sweeps, over, accept):
     """(p haloed, iterations, relative residual); iterations = -1 if neither tol was reached nor
     the residual stalled below accept (round-off: no halving in 5 iterations). r, z: work arrays
@@ -340,7 +340,7 @@ def _pcg(bx, by, Ss, F2s, E2s, R2s, rows, cinv, n1c, r, z, b, x0, tol, max_iter,
     return p, -1, np.sqrt(_dot(r, r)) / bnorm
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _levels(shapes):
     """Zeroed face coefficients (n0+1, n1), (n0, n1+1) and V-cycle split storage of each level
     (shapes (L, 2)), as typed lists, with the finest and coarsest levels' coefficients apart (a
