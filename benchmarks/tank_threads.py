@@ -1,9 +1,12 @@
 """A single `hybrid run` with two VOF sections, as a user types it, with its sections advanced
-side by side (the default: one thread a section) and one after the other (HYBRID_TANK_THREADS=1),
-one command after the other on an otherwise idle machine; prints both wall times, their CPU and
-the ratio (issue 26: a single run uses the cores that are free).
+side by side (the default, here HYBRID_TANK_THREADS=2: one thread a section) and one after the
+other (HYBRID_TANK_THREADS=1), one command after the other on an otherwise idle machine; prints both wall times,
+their CPU and the ratio (issue 26: a single run uses the cores that are free).
 
-    python benchmarks/tank_threads.py [--omega 0.6] [--fill 0.18] [--max-duration 200]
+    python benchmarks/tank_threads.py [--omega 0.6] [--fill 0.18] [--max-duration 200] [--repeat 3]
+
+The pairs are repeated (--repeat) and each printed: on 2 cores one pair's ratio moves by 10 % or
+more from one pair to the next.
 """
 from __future__ import annotations
 
@@ -36,6 +39,7 @@ def main(argv=None):
     p.add_argument("--omega", default="0.6")
     p.add_argument("--fill", default="0.18")
     p.add_argument("--max-duration", default="200")
+    p.add_argument("--repeat", type=int, default=3)
     a = p.parse_args(argv)
     hybrid = str(Path(sys.executable).with_name("hybrid"))
     with tempfile.TemporaryDirectory() as tmp:
@@ -43,22 +47,27 @@ def main(argv=None):
                 "--max-duration", a.max_duration, "--quiet"]
         # numba's cache warm before either is timed
         subprocess.run(base + ["--max-duration", "1", "--out", f"{tmp}/warm.h5"], check=True, stdout=subprocess.DEVNULL)
-        rows = {}
-        for name, threads in (("side by side (default)", None), ("one after the other", "1")):
-            env = dict(os.environ)
-            env.pop("HYBRID_TANK_THREADS", None)
-            if threads:
+        pairs = []
+        for k in range(a.repeat):
+            rows = {}
+            for name, threads in (("side by side (2 threads)", "2"), ("one after the other", "1")):
+                env = dict(os.environ)
+                env.pop("HYBRID_TANK_THREADS", None)
                 env["HYBRID_TANK_THREADS"] = threads
-            rows[name] = timed(base + ["--out", f"{tmp}/{threads or 'n'}.h5"], env)
+                rows[name] = timed(base + ["--out", f"{tmp}/{k}_{threads}.h5"], env)
+            pairs.append(rows)
     print("\n".join(header("python benchmarks/tank_threads.py " + " ".join(argv or sys.argv[1:]), commit(),
                            "printed by: benchmarks/tank_threads.py")))
     print(f"hybrid run cases/fpso.toml --omega {a.omega} --fill {a.fill} --tank vof --max-duration {a.max_duration} "
           f"(the case's 96 x 68 sections, two tanks):")
-    for name, (wall, cpu) in rows.items():
-        print(f"  {name:24s} {wall:7.1f} s wall, {cpu:7.1f} s CPU")
-    one, two = rows["one after the other"][0], rows["side by side (default)"][0]
-    print(f"  side by side is {one / two:.2f} times as fast in wall time")
-
+    ratios = []
+    for k, rows in enumerate(pairs):
+        for name, (wall, cpu) in rows.items():
+            print(f"  pair {k + 1}: {name:24s} {wall:7.1f} s wall, {cpu:7.1f} s CPU")
+        ratios.append(rows["one after the other"][0] / rows["side by side (2 threads)"][0])
+        print(f"  pair {k + 1}: side by side is {ratios[-1]:.2f} times as fast in wall time")
+    print(f"side by side over {len(ratios)} pairs: {sum(ratios) / len(ratios):.2f} times as fast on average "
+          f"({min(ratios):.2f} to {max(ratios):.2f})")
 
 if __name__ == "__main__":
     main()

@@ -24,9 +24,11 @@ from .ship import CumminsIntegrator, Ship
 
 
 # Threads a run advances its VOF sections on, side by side (each section's sub-steps are numba
-# kernels that release the GIL; the sections share nothing). None: one a section, up to the
-# machine's cores; a sweep's worker processes set 1, the cores being the processes'. The
-# environment's HYBRID_TANK_THREADS sets it for a command (1: one after the other).
+# kernels that release the GIL; the sections share nothing over a coupling step). None (the
+# default): one a section up to the machine's cores; a sweep's worker processes set 1, the cores
+# being the processes'. The Python between a sub-step's kernels holds the GIL, so two threads
+# gain little (benchmarks/tank_threads.py). The environment's HYBRID_TANK_THREADS sets it for a
+# command (1: one after the other).
 TANK_THREADS = int(os.environ["HYBRID_TANK_THREADS"]) if os.environ.get("HYBRID_TANK_THREADS", "").isdigit() else None
 
 

@@ -258,7 +258,7 @@ def _ignore_interrupt():
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)     # the client's terminate() ends a worker at once
-    simulate.TANK_THREADS = 1                         # the cores are the pool's processes
+    simulate.TANK_THREADS = 1                         # the cores are the pool's processes, whatever the environment
 
 
 def _run_caught(args):
