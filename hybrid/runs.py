@@ -47,7 +47,8 @@ def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, tank_
 
 def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=None, tol=settling.SETTLE_REL, progress=None,
                 plane="transverse", max_duration=None, start="rest", frames=None, key=None):
-    """One regular-wave run, extended until the Fourier amplitudes have settled. plane: of the VOF
+    """One regular-wave run, extended until it has its answer (hybrid.settling: settled, or a
+    beating run's value known to its tolerance) or its limit (duration_limits). plane: of the VOF
     tank sections (transverse for beam seas, longitudinal for head seas). start: "rest" (the wave
     ramped up over the case's ramp_periods) or "periodic" (ship and tanks on the linear
     frequency-domain solution at t = 0, the wave at full height: periodic_start). frames: how many
