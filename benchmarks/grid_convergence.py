@@ -195,7 +195,7 @@ def _band(r):
     the run was too short to judge); 0 for a run with its answer."""
     if r.settled:
         return 0.0
-    if r.uncertainty is not None and math.isfinite(r.uncertainty[3]):
+    if math.isfinite(r.uncertainty[3]):
         return math.degrees(float(r.uncertainty[3]))
     v = float(_roll_deg(r))
     return v * (r.change if math.isfinite(r.change) else 1.0)

@@ -102,7 +102,7 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
         rows.append(r.rao)
         settled.append(bool(r.settled))
         states.append(r.state)
-        unc.append(r.uncertainty if r.uncertainty is not None else np.full(6, np.nan))
+        unc.append(r.uncertainty)
     for k, (w, rows, *more) in list(curves.items()):
         settled, states, unc = more if more else ([True] * len(w), ["settled"] * len(w), np.zeros((len(w), 6)))
         curves[k] = (np.asarray(w), np.asarray(rows), np.asarray(settled, bool), list(states), np.asarray(unc, float))
@@ -142,8 +142,9 @@ def curve_label(way, detail, settled):
 
 
 def write_outputs(case, curves, fills, out, headings, waves=None, cells=None):
-    """The figures, curves.csv and peaks.csv. waves: {way: (legend detail, wave amplitude m or "",
-    Hs m or "")}; cells: the VOF sections' grid."""
+    """The figures, curves.csv and peaks.csv. curves: {(seas, fill, way): (omega, rao (n, 6),
+    settled (n,), states, uncertainty (n, 6))}, as compare() makes them; waves: {way: (legend
+    detail, wave amplitude m or "", Hs m or "")}; cells: the VOF sections' grid."""
     waves = waves or {}
     grid = "" if cells is None else f"{cells[0]}x{cells[1]}"
     lines, table = [], []
@@ -159,9 +160,8 @@ def write_outputs(case, curves, fills, out, headings, waves=None, cells=None):
                             tank_marks(case, fill, heading),
                             f"{case.name}: {label} RAO, {name} seas, filling {100 * fill:.0f} %", dofs=(dof,))
             lines.append(str(png))
-            for way, (w, r, settled, *more) in sel.items():
+            for way, (w, r, settled, states, unc) in sel.items():
                 amp = np.degrees(np.abs(r[:, dof]))
-                states, unc = more if more else (["settled"] * len(w), np.zeros((len(w), 6)))
                 unc = np.degrees(unc[:, dof])
                 _, a, hs = waves.get(way, ("", "", ""))
                 vof = grid if "VOF" in way else ""

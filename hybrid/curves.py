@@ -52,14 +52,9 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, t
     return omegas, np.array([r.rao for r in res]), None, {
         "unsettled": [r.omega for r in res if not r.settled],
         "unsettled_states": [r.state for r in res if not r.settled],
-        "states": [r.state for r in res], "uncertainty": np.array([_uncertainty(r) for r in res]),
+        "states": [r.state for r in res], "uncertainty": np.array([r.uncertainty for r in res], float),
         "implausible": [(f"at omega = {r.omega:.4g} rad/s", r.implausible) for r in res if r.implausible],
         "settled": np.array([bool(r.settled) for r in res]), "amplitude": res[0].amplitude}
-
-
-def _uncertainty(r):
-    """(6,) a regular run's uncertainty of |RAO| per metre (NaN for a record made before runs kept one)."""
-    return np.full(6, np.nan) if r.uncertainty is None else np.asarray(r.uncertainty, float)
 
 
 def way_name(domain, model):
@@ -85,8 +80,9 @@ def write_curve(out, setup, omegas, rao, coherence, heading_deg, domain, title, 
         rows = [row + list(c) for row, c in zip(rows, coherence)]
     i = 4 if plane_for_heading(heading_deg) == "longitudinal" else 3    # the DOF the VOF sections' plane follows
     states = notes.get("states") or ["settled"] * len(omegas)
-    unc = notes.get("uncertainty")
-    unc = np.zeros(len(omegas)) if unc is None else np.degrees(np.asarray(unc)[:, i])
+    full_unc = notes.get("uncertainty")          # none for the frequency domain and multisine curves
+    full_unc = np.zeros((len(omegas), 6)) if full_unc is None else np.asarray(full_unc)
+    unc = np.degrees(full_unc[:, i])
     header += ["settled", "state", f"{DOFS[i]}_uncertainty_deg_per_m", "wave_amplitude_m", "hs_m", "vof_cells"]
     rows = [row + [bool(s), st, u, amplitude, hs, grid] for row, s, st, u in zip(rows, settled, states, unc)]
     csv = out / "rao.csv"
@@ -96,8 +92,6 @@ def write_curve(out, setup, omegas, rao, coherence, heading_deg, domain, title, 
                                      f"Hs {hs:g} m" if hs != "" else "", "linear" if domain == "freq" else ""]))
     way = way_name(domain, setup.model)
     marks = tank_marks(setup.case, setup.fill, heading_deg) if setup.model in ("linear", "vof") else []
-    full_unc = notes.get("uncertainty")
-    full_unc = np.zeros((len(omegas), 6)) if full_unc is None else np.asarray(full_unc)
     png = plot_raos(out / "rao.png", {curve_label(way, detail, settled): (omegas, rao, settled, states, full_unc)},
                     heading_deg, marks,
                     title)

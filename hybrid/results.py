@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -37,8 +37,10 @@ class RegularResult:
     frames: object = None            # hybrid.frames.Frames of the VOF sections, when asked for (not stored in JSON)
     analysed_from: float | None = None   # s: the answer rests on the record from here to its end
     state: str = "settled"           # hybrid.settling.STATES: settled, beating, growing or short
-    uncertainty: np.ndarray | None = None   # (6,) of |rao|, per metre (rad/m for rotations): 95 % for a mean
-    band: np.ndarray | None = None   # (6,) half range the windows swing by, per metre
+    # (6,) of |rao|, per metre (rad/m for rotations): 95 % for a mean; NaN for a record made before
+    # runs kept one
+    uncertainty: np.ndarray = field(default_factory=lambda: np.full(6, np.nan))
+    band: np.ndarray = field(default_factory=lambda: np.full(6, np.nan))   # (6,) half range the windows swing by
     growth_per_period: float = 0.0   # relative, of the DOF that grows fastest (state growing)
     nearest_mode: float | None = None   # rad/s: the coupled system's free mode nearest omega (linear tanks)
 
@@ -54,8 +56,7 @@ class RegularResult:
                 "window_change": self.change, "duration_s": self.duration, **(self.cost or {}),
                 "wall_time_s": self.wall_time, "implausible": self.implausible, "analysed_from_s": self.analysed_from,
                 "state": self.state, "growth_per_period": self.growth_per_period, "nearest_mode_rad_s": self.nearest_mode,
-                **{k: None if getattr(self, a) is None else np.asarray(getattr(self, a), float).tolist()
-                   for a, k in self._ARRAYS.items()}, **_stored(self)}
+                **{k: np.asarray(getattr(self, a), float).tolist() for a, k in self._ARRAYS.items()}, **_stored(self)}
 
     @property
     def cpu_time(self):
@@ -76,14 +77,14 @@ class RegularResult:
 
     def state_text(self):
         """What kind of answer the run has (hybrid.settling), in words, with the roll's uncertainty."""
-        u = "" if self.uncertainty is None else f" +- {math.degrees(self.uncertainty[3]):.2g} deg/m"
+        u = f" +- {math.degrees(self.uncertainty[3]):.2g} deg/m" if np.isfinite(self.uncertainty[3]) else ""
         if self.state == "settled":
             return f"settled: its last windows agree within the tolerance, the last two to {100 * self.change:.3f} % (roll{u})"
         if self.state == "short":
             return ("not settled, too short to judge: the run holds less than two Fourier windows after its ramp, or "
                     "two or three that disagree")
         if self.state == "beating":
-            b = "" if self.band is None else f", its windows swing by +- {math.degrees(self.band[3]):.2g} deg/m"
+            b = f", its windows swing by +- {math.degrees(self.band[3]):.2g} deg/m" if np.isfinite(self.band[3]) else ""
             return (f"beating about a stable mean{'' if self.settled else ' (not yet known to the tolerance)'}: "
                     f"roll{u} (95 % interval of the mean{b})")
         mode = f"; nearest free mode of the coupled system {self.nearest_mode:.3f} rad/s" if self.nearest_mode else ""
