@@ -1,6 +1,6 @@
 """The README's main job on a fresh clone, timed line by line (issue 24: what a newcomer sees).
 
-    python benchmarks/fresh_clone.py [--record benchmarks/records/fresh_clone_main_job.txt]
+    python benchmarks/fresh_clone.py [--record benchmarks/records/fresh_clone_main_job.txt] [--figures DIR]
 
 Clones this checkout's HEAD into a temporary folder, runs the README's line there as typed
 
@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -30,8 +31,9 @@ NOISE = re.compile(r"^\s*(Processing|Requirement|Collecting|Downloading|Obtainin
                    r"\s+(Building|Created|Stored)|Building|Installing build|Getting requirements|Preparing|Checking)")
 
 
-def run(workdir):
-    """[(seconds, line)] of the README's line run in a fresh clone under workdir, and its exit code."""
+def run(workdir, figures=None):
+    """[(seconds, line)] of the README's line run in a fresh clone under workdir, and its exit code;
+    figures: a folder to copy the job's figures and peaks.csv to."""
     clone = Path(workdir) / "clone"
     subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
     t0 = time.perf_counter()
@@ -50,6 +52,11 @@ def run(workdir):
             buf += ch
     rc = proc.wait()
     lines.append((time.perf_counter() - t0, f"exit {rc}"))
+    if figures:
+        Path(figures).mkdir(parents=True, exist_ok=True)
+        for f in [*(clone / "results" / "fpso" / "compare_quick").glob("*.png"), clone / "results" / "fpso" / "compare_quick" / "peaks.csv"]:
+            if f.exists():
+                shutil.copy(f, Path(figures) / f.name)
     return lines, rc
 
 
@@ -62,8 +69,12 @@ def summary(lines):
     installed = first(r"^Successfully installed")
     fd = first(r"^frequency domain done")
     bem_done = max((t for t, s in lines if re.match(r"BEM:\s+100%", s)), default=None)
-    parts = [("install", 0.0, installed), ("start and BEM", installed, bem_done), ("frequency domain", bem_done, fd),
-             ("time-domain runs and figures", fd, end)]
+    if bem_done is None:                     # the database read from the case's file (it ships with the case)
+        parts = [("install", 0.0, installed), ("start, the BEM database read, frequency domain", installed, fd),
+                 ("time-domain runs and figures", fd, end)]
+    else:
+        parts = [("install", 0.0, installed), ("start and BEM", installed, bem_done), ("frequency domain", bem_done, fd),
+                 ("time-domain runs and figures", fd, end)]
     out = [f"whole line: {end:.0f} s wall"]
     for name, a, b in parts:
         if a is not None and b is not None:
@@ -74,11 +85,12 @@ def summary(lines):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--record", help="write the timed lines to this file too")
+    ap.add_argument("--figures", help="copy the job's figures and peaks.csv to this folder (e.g. docs/figures/compare_quick)")
     a = ap.parse_args()
-    head = header(LINE, f"a fresh clone of {commit()}", "printed by: benchmarks/fresh_clone.py")
+    head = header(LINE, f"a fresh clone of {commit().split()[0]}", "printed by: benchmarks/fresh_clone.py")
     head[2] = f"# machine: {machine('at the start')}"
     with tempfile.TemporaryDirectory() as tmp:
-        lines, rc = run(tmp)
+        lines, rc = run(tmp, a.figures)
     kept, first_bar, last_bar = [], set(), {}
     for i, (t, s) in enumerate(lines):
         if NOISE.match(s):

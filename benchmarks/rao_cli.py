@@ -5,7 +5,7 @@
 exactly so (no other flag), one command after the other, timed; then each curve's roll (its
 rao.csv, in the command's own folder results/fpso/rao_time_vof_fill<F>_h90) at the grid study's
 points against the study's grid-converged estimate (cases/fpso.grid_study.json), in % of the
-curve's peak, with each run's state.
+largest estimate at that filling (hybrid.grid_convergence.distance_lines), with each run's state.
 
     python benchmarks/rao_cli.py [--fills 0.18 0.37 0.56]
 
@@ -31,7 +31,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--fills", nargs="+", default=["0.18", "0.37", "0.56"])
     a = p.parse_args(argv)
-    from hybrid.grid_convergence import load_study
+    from hybrid.grid_convergence import distance_lines, load_study
 
     hybrid = str(Path(sys.executable).with_name("hybrid"))
     study = load_study(CASE.with_name("fpso.grid_study.json"))
@@ -52,15 +52,7 @@ def main(argv=None):
         lines.append(f"{100 * float(fill):.0f} %: {walls[fill]:.0f} s wall; states "
                      + ", ".join(f"{states.count(k)} {k}" for k in ("settled", "beating", "growing", "short")
                                  if k in states) + f"; peak {peak:.3f} deg/m")
-        for pt in (study or {}).get("points", []):
-            if abs(pt["fill"] - float(fill)) > 1e-9 or pt.get("converged_deg_per_m") is None:
-                if abs(pt["fill"] - float(fill)) < 1e-9:
-                    lines.append(f"    {pt['omega_rad_s']:.2f} rad/s ({pt['kind']}): the study has no estimate")
-                continue
-            v, state, u = roll[round(pt["omega_rad_s"], 4)]
-            est, unc = pt["converged_deg_per_m"], pt["uncertainty_deg_per_m"]
-            lines.append(f"    {pt['omega_rad_s']:.2f} rad/s ({pt['kind']}): {v:.4f} deg/m ({state}, +- {u:.3g}) against "
-                         f"{est:.4f} +- {unc:.4f}: {100 * (v - est) / peak:+.2f} % of the peak")
+        lines += ["    " + line for line in distance_lines(study, float(fill), roll)]
     print("\n".join(header("python benchmarks/rao_cli.py " + " ".join(argv if argv is not None else sys.argv[1:]),
                            commit(), "printed by: benchmarks/rao_cli.py")))
     print("hybrid rao cases/fpso.toml --domain time --tank vof --fill F --heading 90 --omega 0.30:1.17:30 --jobs 2 "

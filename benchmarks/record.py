@@ -12,10 +12,14 @@ ROOT = Path(__file__).parents[1]
 
 
 def commit():
-    """The checkout's short commit, or "unknown" outside git."""
+    """The checkout's short commit ("... with uncommitted changes" when tracked files differ from
+    it: the figures are then not that commit's), or "unknown" outside git."""
     try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
-                              check=True).stdout.strip()
+        sha = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                             check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True,
+                               text=True, check=True).stdout.strip()
+        return f"{sha} with uncommitted changes" if dirty else sha
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
 

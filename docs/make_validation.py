@@ -229,7 +229,7 @@ def main():
     vof_lines = vof_section()
     tdfd_lines = td_fd_section(case)
     out = ROOT / "results" / "fpso" / ("compare" if a.full else "compare_quick")
-    pngs, table, _ = compare(case, quick=not a.full, out=out, jobs=a.jobs)
+    pngs, table, _, _ = compare(case, quick=not a.full, out=out, jobs=a.jobs)
     for p in pngs:
         target = FIG / Path(p).name
         target.write_bytes(Path(p).read_bytes())
@@ -255,7 +255,7 @@ def main():
     for key, lines in (("AMPLITUDE", amp_lines), ("RADIATION", rad_lines), ("VOF", vof_lines), ("TDFD", tdfd_lines), ("PEAKS", peak_lines),
                        ("TABLE_ONE", table_one)):
         text = text.replace("{{" + key + "}}", "\n".join(lines))
-    cells = case.tank_model.vof_cells if a.full else QUICK["cells"]
+    cells = (None if a.full else QUICK["cells"]) or case.tank_model.vof_cells
     text = text.replace("{{GRIDS}}", f"{'production grids (--full)' if a.full else 'the --quick grids'}: "
                                      f"VOF sections of {cells[0]} x {cells[1]}")
     text = text.replace("{{GRID_STUDY}}", grid_study_section(case))

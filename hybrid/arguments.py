@@ -127,7 +127,8 @@ def build_parser():
     c.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"), action="extend", nargs="+",
                    metavar="F", help="fillings, fractions of the tank height (--fill 0.18 0.37, or the flag "
                                      "repeated; default the case's)")
-    c.add_argument("--quick", action="store_true", help="coarse VOF grids and about 12 frequencies")
+    c.add_argument("--quick", action="store_true",
+                   help="11 beam and 6 head frequencies; VOF (the case's grid) at the grid study's points and 0.6 rad/s head; no multisine")
     c.add_argument("--seas", "--heading", dest="seas", action="extend", nargs="+", type=seas, metavar="SEAS",
                    help="beam (or 90) and/or head (or 180): --seas beam head, or the flag repeated; default both")
     c.add_argument("--amplitude", type=number("amplitude"), help="wave amplitude of the time-domain runs, m")

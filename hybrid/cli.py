@@ -233,7 +233,7 @@ def cmd_compare(args):
     case = load_case(args.case)
     folder = ("compare_quick" if args.quick else "compare") + ("" if args.amplitude is None else f"_a{args.amplitude:g}")
     out = writable(Path(args.out) if args.out else _out_dir(case, None) / folder)
-    pngs, table, implausible = compare(case, fills=args.fill, quick=args.quick, out=out, jobs=args.jobs,
+    pngs, table, implausible, distances = compare(case, fills=args.fill, quick=args.quick, out=out, jobs=args.jobs,
                           scheduler=args.scheduler, amplitude=args.amplitude, progress=not args.quiet,
                           headings=tuple(args.seas or ("beam", "head")))
     print("\n".join(table_lines(table)))
@@ -241,6 +241,7 @@ def cmd_compare(args):
         note = grid_study_line(case, args.quick)
         if note:
             print(note)
+        print("\n".join(distances))
     print("\n".join(str(p) for p in [*pngs, out / "curves.csv", out / "peaks.csv"]))
     for key, why in implausible:
         print(f"IMPLAUSIBLE run {key}: {why}", file=sys.stderr)

@@ -37,9 +37,13 @@ WAYS = ("FD frozen", "FD linear", "TD linear", "TD VOF", "TD VOF multisine")
 # "vof_start": how the VOF runs start: on the frequency-domain solution (hybrid.runs.periodic_start:
 # over the 90-run flagship sweep 37 % fewer simulated seconds than from rest, the roll within
 # 0.7 % of the peak, benchmarks/README.md)
+# --quick: the VOF runs on the case's own grid (vof_cells) at the grid study's points of each
+# filling ("grid study": where the distance from the grid-converged roll is known, printed by
+# `hybrid compare`; QUICK_VOF_BEAM where the study has none), one head-seas VOF run, no multisine
 QUICK = {"beam": np.round(np.linspace(0.30, 1.00, 11), 4), "head": np.round(np.linspace(0.30, 0.80, 6), 4),
-         "vof_beam": (0.37, 0.44, 0.51, 0.58, 0.72, 0.86), "vof_head": (0.4, 0.6), "cells": (24, 17),
-         "vof_max_duration": None, "vof_start": "periodic", "multisine": {"beam": (0.03, 0.30, 1.02), "head": (0.03, 0.30, 0.81)}}
+         "vof_beam": "grid study", "vof_head": (0.6,), "cells": None,
+         "vof_max_duration": None, "vof_start": "periodic"}
+QUICK_VOF_BEAM = (0.44, 0.58, 0.72)
 FULL = {"beam": np.round(np.linspace(0.30, 1.20, 31), 4), "head": np.round(np.linspace(0.30, 1.00, 15), 4),
         "vof_beam": np.round(np.linspace(0.30, 1.00, 11), 4), "vof_head": (0.35, 0.45, 0.6, 0.75),
         "cells": None, "vof_max_duration": None, "vof_start": "periodic",
@@ -49,7 +53,8 @@ HEADINGS = (("beam", 90.0, 3, "roll"), ("head", 180.0, 4, "pitch"))
 
 def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, amplitude=None, progress=True,
             headings=("beam", "head"), grid=None):
-    """(figure paths, peak table rows, implausible runs as (spec key, why)). grid: {"beam": omegas,
+    """(figure paths, peak table rows, implausible runs as (spec key, why), lines on the VOF curves'
+    distance from the grid study's converged roll (study_distances)). grid: {"beam": omegas,
     "head": omegas, "cells": VOF cells or None} in place of QUICK / FULL."""
     grid = grid or (QUICK if quick else FULL)
     fills = list(fills or case.fillings)
@@ -69,7 +74,7 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
             specs += [RunSpec(float(w), "linear", fill, heading, amplitude) for w in grid[name]]
             specs += [RunSpec(float(w), "vof", fill, heading, amplitude, vof_cells=tuple(cells),
                               max_duration=grid.get("vof_max_duration"), start=grid.get("vof_start", "rest"))
-                      for w in grid.get(f"vof_{name}", grid[name])]
+                      for w in vof_frequencies(case, grid, name, fill)]
             if name in grid.get("multisine", {}):
                 specs += [MultisineSpec.on_grid(*grid["multisine"][name], linear.ship.database.omega, model="vof",
                                                 fill=fill, heading_deg=heading, vof_cells=tuple(cells), seed=seed)
@@ -115,7 +120,39 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
              "TD linear": (f"a = {a:g} m", a, ""), "TD VOF": (f"{vof}, a = {a:g} m", a, ""),
              "TD VOF multisine": (f"{vof}, Hs {', '.join(f'{h:g}' for h in sorted(hs))} m, "
                                   f"{seeds} seed{'s' if seeds != 1 else ''}", "", min(hs, default=""))}
-    return (*write_outputs(case, curves, fills, out, headings, waves, tuple(cells)), implausible)
+    return (*write_outputs(case, curves, fills, out, headings, waves, tuple(cells)), implausible,
+            study_distances(case, curves, tuple(cells)))
+
+
+def vof_frequencies(case, grid, seas, fill):
+    """The VOF runs' frequencies (rad/s) for one seas and filling: the grid's list for the seas
+    ("vof_beam" / "vof_head", else the linear runs'), or with "grid study" the points of the case's
+    grid study at that filling (QUICK_VOF_BEAM where it has none)."""
+    w = grid.get(f"vof_{seas}", grid[seas])
+    if isinstance(w, str):
+        from .grid_convergence import load_study, study_frequencies
+
+        w = study_frequencies(load_study(case.grid_study_path), fill) or QUICK_VOF_BEAM
+    return w
+
+
+def study_distances(case, table_curves, cells):
+    """Lines: each beam-seas TD VOF curve's roll at the grid study's points against the study's
+    grid-converged estimate (hybrid.grid_convergence.distance_lines), [] without a study."""
+    from .grid_convergence import distance_lines, load_study
+
+    study = load_study(case.grid_study_path)
+    if study is None:
+        return []
+    out = [f"TD VOF ({cells[0]} x {cells[1]}) at the grid study's points, against its grid-converged roll "
+           f"({case.grid_study_path.name}):"]
+    for (seas, fill, way), (w, rao, settled, states, unc) in table_curves.items():
+        if seas != "beam" or way != "TD VOF":
+            continue
+        roll = {round(float(wi), 4): (math.degrees(abs(r[3])), st, math.degrees(u[3]))
+                for wi, r, st, u in zip(w, rao, states, unc)}
+        out += ["  " + line for line in distance_lines(study, fill, roll)]
+    return out if len(out) > 1 else []
 
 
 def peak_settled(omega, settled, w_peak):
@@ -206,7 +243,7 @@ def grid_study_line(case, quick):
     """How far the VOF grid of this compare is from the grid study's converged roll, or None."""
     from .grid_convergence import grid_note, load_study
 
-    cells = QUICK["cells"] if quick else case.tank_model.vof_cells
+    cells = (QUICK if quick else FULL)["cells"] or case.tank_model.vof_cells
     note = grid_note(load_study(case.grid_study_path), cells)
     return None if note is None else f"{note} (roll in 1 m beam waves; {case.grid_study_path.name})"
 

@@ -168,3 +168,31 @@ def grid_note(study, cells):
         tail += "; this grid by filling: " + "; ".join(f"{100 * f:.0f} % {v}" for f, v in verdict.items())
     return (f"VOF sections {cells[0]} x {cells[1]}: the grid study puts its roll {' and '.join(parts)} from the "
             f"grid-converged estimate{tail}")
+
+
+def distance_lines(study, fill, roll):
+    """Lines, one per point of the study at `fill`: a curve's roll there (roll: {omega rad/s
+    rounded to 4 places: (deg/m, state, uncertainty deg/m)}) against the grid-converged estimate,
+    the difference in % of the largest estimate at that filling (the peak the issue's tolerances
+    are of). Points the curve lacks are left out; points without an estimate say so."""
+    pts = [pt for pt in (study or {}).get("points", []) if abs(pt["fill"] - fill) < 1e-9]
+    peak = max((pt["converged_deg_per_m"] for pt in pts if pt.get("converged_deg_per_m") is not None), default=None)
+    out = []
+    for pt in pts:
+        w = round(pt["omega_rad_s"], 4)
+        if w not in roll:
+            continue
+        v, state, u = roll[w]
+        head = f"{100 * fill:.0f} %, {w:.2f} rad/s ({pt['kind']}): {v:.4f} deg/m ({state}, +- {u:.2g})"
+        est = pt.get("converged_deg_per_m")
+        if est is None or peak is None:
+            out.append(f"{head}; the grid study has no estimate here ({pt.get('convergence', 'not determined')})")
+            continue
+        out.append(f"{head} against {est:.4f} +- {pt['uncertainty_deg_per_m']:.4f}: "
+                   f"{100 * (v - est) / peak:+.2f} % of the peak {peak:.3f}")
+    return out
+
+
+def study_frequencies(study, fill):
+    """The study's points at `fill` (rad/s, ascending), [] where it has none."""
+    return sorted(pt["omega_rad_s"] for pt in (study or {}).get("points", []) if abs(pt["fill"] - fill) < 1e-9)

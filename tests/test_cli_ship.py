@@ -94,7 +94,7 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
 
     case, _ = coarse_fpso
     grid = {"beam": [0.45, 0.6], "head": [0.5], "cells": (24, 17), "multisine": {"beam": (0.05, 0.40, 0.80)}}
-    pngs, table, implausible = compare(case, fills=[0.56], out=tmp_path, jobs=2, grid=grid, progress=False)
+    pngs, table, implausible, _ = compare(case, fills=[0.56], out=tmp_path, jobs=2, grid=grid, progress=False)
     assert implausible == []                  # 1 m waves: every run within what linear theory allows
     assert sorted(p.split("/")[-1] for p in pngs) == ["pitch_head_fill56.png", "roll_beam_fill56.png"]
     lines = (tmp_path / "curves.csv").read_text().splitlines()

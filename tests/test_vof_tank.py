@@ -99,8 +99,8 @@ def test_a_nan_inside_a_sub_step_rolls_the_tank_back():
     c0, u0, t0 = t.vof.c.copy(), t.u.copy(), t.t
     good = t._interface_force
 
-    def poisoned(motion, c):
-        iu, iv = good(motion, c)
+    def poisoned(motion):
+        iu, iv = good(motion)
         iu[3, 3] = np.nan
         return iu, iv
     t._interface_force = poisoned

@@ -88,6 +88,10 @@ class VolumeFraction:
         self.flux_x = np.zeros((n0 + 1, n1))
         self.flux_y = np.zeros((n0, n1 + 1))
         self.steps = 0
+        # the step count at which the interface's normals (_nx, _ny, _al) were last made for c by
+        # the owner (vof2d.Tank reconstructs them for its interface force after each step): the
+        # next step's first sweep then reuses them (-1: not known; a third of the reconstructions)
+        self.normals_at = -1
 
     def volume(self):
         """Liquid area (m^2 per metre of span)."""
@@ -98,10 +102,20 @@ class VolumeFraction:
         c = self.c
         np.greater(c, 0.5, out=self._cc)
         sweeps = (self._x, self._y) if self.steps % 2 == 0 else (self._y, self._x)
-        for sweep in sweeps:
-            reconstruct(c, self.dx, self.dy, self._nx, self._ny, self._al)
+        fresh = self.normals_at == self.steps
+        self.normals_at = -1                  # the sweeps overwrite the normals
+        for k, sweep in enumerate(sweeps):
+            if k or not fresh:
+                reconstruct(c, self.dx, self.dy, self._nx, self._ny, self._al)
             sweep(u, v, dt)
         self.steps += 1
+
+    def reconstruct(self):
+        """The interface's normals and line constants for c as it is now, kept for the next step's
+        first sweep; returns (nx, ny, alpha), arrays the next advect overwrites."""
+        reconstruct(self.c, self.dx, self.dy, self._nx, self._ny, self._al)
+        self.normals_at = self.steps
+        return self._nx, self._ny, self._al
 
     def _x(self, u, v, dt):
         sweep_x(self.c, u, dt, self.dx, self.dy, self._cc, self._nx, self._ny, self._al, self.flux_x)

@@ -8,8 +8,8 @@ round-off, which the VOF advection needs to conserve volume exactly: the direct 
 after one step of iterative refinement, multigrid-CG after close_divergence.
 
 - conjugate gradients preconditioned by an aggregation multigrid V-cycle (vof2d.multigrid), the
-  default: in a tank sub-step iterated to a relative residual of 1e-7 from the last pressure
-  (6 iterations), then close_divergence. Whole tank runs, FPSO section: 0.68 against 1.07 us
+  default: in a tank sub-step iterated to a relative residual of 1e-7 (TANK_TOL) from the last
+  pressure (6-7 iterations), then close_divergence. Whole tank runs, FPSO section: 0.68 against 1.07 us
   per cell-step banded at 48 x 34, 1.46 against 1.56 at 24 x 17, 0.61 against 1.28 at 64 x 44;
   from zero to 1e-14: 4.5 ms at 100 x 70 and 15.6 ms at 190 x 130 (13-14 iterations);
 - banded Cholesky (LAPACK pbtrf through scipy) with the cells numbered along the shorter side,
@@ -27,7 +27,11 @@ from scipy.linalg import cho_solve_banded, cholesky_banded
 # the solve's round-off floor (1e-14: 12.0 iterations a solve at 100 x 70; 1e-9: 8.1; 1e-7:
 # 6.3, the velocity then within about 1e-7 of its scale, the forced-roll check unchanged to
 # 0.02 %). A tank at rest stays exactly at rest: its first pressure is the exact hydrostatic
-# one and CG then stops before its first iteration.
+# one and CG then stops before its first iteration. Not looser: at 1e-6 (5.7 iterations instead
+# of 6.7 on the FPSO section at 96 x 68, about a tenth of a sub-step, benchmarks/cell_step.py) the forced
+# responses move by at most 0.03 % (0.16 % at the sway tank's wall at 1.5 w1), but a tilted or
+# accelerated tank settling to rest keeps spurious currents of 5.5 mm/s (tests/test_vof_tank.py
+# holds 1.7) and the wall pressures' vertical force is off by 1e-6 of the weight they carry.
 TANK_TOL = 1e-7
 
 
@@ -37,7 +41,7 @@ def close_divergence(u, v, dx, dy):
     v (n0, n1+1), wall faces zero), exactly: each column's v faces carry their cells' residuals
     upwards, the top row's u faces carry the columns' sums to the right, and the last cell keeps
     their total, which the walls make zero to round-off. The change is of the order of the
-    solve's residual (1e-7 relative), and it lets the VOF split conserve volume to round-off
+    solve's residual (TANK_TOL relative), and it lets the VOF split conserve volume to round-off
     without iterating the solve to its round-off floor."""
     n0, n1 = v.shape[0], u.shape[1]
     for i in range(n0):

@@ -213,11 +213,11 @@ class Tank:
             fv[...] = 0.0
         return fu, fv
 
-    def _interface_force(self, motion, c):
+    def _interface_force(self, motion):
         """The uniform body force as the well-balanced interface force (vof2d.gravity), N/m^3."""
         gx, gy = motion.uniform_acceleration(self.g)
-        reconstruct(c, self.dx, self.dy, self._nx, self._ny, self._al)
-        interface_force(c, self._nx, self._ny, self._al, -0.5 * self.breadth, 0.0, self.dx, self.dy, gx, gy,
+        nx, ny, al = self.vof.reconstruct()        # kept for the next step's first sweep
+        interface_force(self.vof.c, nx, ny, al, -0.5 * self.breadth, 0.0, self.dx, self.dy, gx, gy,
                         self.liquid.density - self.gas.density, self._iu, self._iv)
         return self._iu, self._iv
 
@@ -252,14 +252,14 @@ class Tank:
         transport_momentum(u, v, rho_old, mx, my, dx, dy, rg, rl, self._us, self._vs, ru, rv)
         viscous_forces(u, v, mu, dx, dy, self._fu, self._fv, self.walls == "slip")
         bu, bv = self._rotation_force(motion)
-        iu, iv = self._interface_force(motion, self.vof.c)
+        iu, iv = self._interface_force(motion)
         us, vs = self._us, self._vs
         explicit_update(us, vs, self._fu, self._fv, iu, iv, ru, rv, bu, bv, h)
         self._project(us, vs, ru, rv, h)
 
     def _project(self, us, vs, ru, rv, h):
         """div((1/rho) grad p) = div(u*)/h with the variable-coefficient operator (vof2d.poisson:
-        direct, or multigrid-CG to a relative residual of 1e-7), then the leftover divergence
+        direct, or multigrid-CG to a relative residual of TANK_TOL), then the leftover divergence
         closed exactly (poisson.close_divergence), so the corrected velocity is divergence-free
         to round-off (what the VOF advection needs to conserve volume exactly)."""
         # pin the constant mode in the emptiest cell k: k then takes the round-off of the whole
