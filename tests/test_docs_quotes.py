@@ -50,7 +50,8 @@ def test_a_quoted_figure_is_what_its_source_says(q):
 
 def test_the_check_finds_a_stale_figure(tmp_path):
     """The check itself can fail: a figure changed in the quote is not in the record."""
-    q = dict(QUOTES[0])
-    stale = q["says"].replace("414", "232")
+    q = next(q for q in QUOTES if "record" in q)
     record = (ROOT / q["record"]).read_text()
-    assert numbers(stale) - numbers(record) == {"232"}
+    figure = sorted(numbers(q["says"]))[0]
+    stale = re.sub(rf"(?<![\d.]){re.escape(figure)}(?![\d.])", "98765", q["says"], count=1)
+    assert numbers(stale) - numbers(record) == {"98765"}
