@@ -90,23 +90,19 @@ def test_a_surface_on_a_cell_face_does_not_grow_grid_waves():
 
 
 def test_a_nan_inside_a_sub_step_rolls_the_tank_back():
-    """A NaN that reaches the pressure solve (here put into the interface force) ends the step
-    with a TankError naming the time, and the tank is left at the start of the step, finite."""
+    """A NaN that reaches the pressure solve (here through the motion's roll acceleration, which
+    the sub-step limits do not catch) ends the step with a TankError naming the time, and the
+    tank is left at the start of the step, finite."""
     from vof2d import TankError
 
     t = Tank(1.0, 0.7, 0.35, cells=(20, 14), initial_surface=lambda x: 0.01 * x)
     t.advance(0.01, TankMotion())
     c0, u0, t0 = t.vof.c.copy(), t.u.copy(), t.t
-    good = t._interface_force
-
-    def poisoned(motion):
-        iu, iv = good(motion)
-        iu[3, 3] = np.nan
-        return iu, iv
-    t._interface_force = poisoned
     with pytest.raises(TankError, match="rolled back to t = 0.01 s"):
-        t.advance(0.01, TankMotion())
+        t.advance(0.01, TankMotion(phi_ddot=float("nan")))
     assert t.t == t0 and np.array_equal(t.vof.c, c0) and np.array_equal(t.u, u0)
+    t.advance(0.01, TankMotion())                # and it goes on from there
+    assert np.all(np.isfinite(t.u)) and t.t == pytest.approx(0.02)
 
 
 def test_the_gas_is_not_spun_up_by_the_liquid_leaving_its_cells():

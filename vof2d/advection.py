@@ -74,6 +74,24 @@ def sweep_y(c, v, dt, dx, dy, cc, nx, ny, al, flux):
             c[i, j] += -(flux[i, j + 1] - flux[i, j]) * inv + cc[i, j] * dt * (v[i, j + 1] - v[i, j]) / dy
 
 
+@njit(cache=True, nogil=True)
+def advect_kernel(c, u, v, dt, dx, dy, cc, nx, ny, al, flux_x, flux_y, x_first, fresh):
+    """One step of c: the indicator c_c frozen, then the two sweeps (x first if x_first), each on
+    the interface reconstructed for c as it is then, except the first when the normals are
+    already those of c (fresh)."""
+    n0, n1 = c.shape
+    for i in range(n0):
+        for j in range(n1):
+            cc[i, j] = 1.0 if c[i, j] > 0.5 else 0.0
+    for k in range(2):
+        if k or not fresh:
+            reconstruct(c, dx, dy, nx, ny, al)
+        if (k == 0) == x_first:
+            sweep_x(c, u, dt, dx, dy, cc, nx, ny, al, flux_x)
+        else:
+            sweep_y(c, v, dt, dx, dy, cc, nx, ny, al, flux_y)
+
+
 class VolumeFraction:
     """The volume-fraction field of a closed rectangular box and its advection."""
 
@@ -99,26 +117,16 @@ class VolumeFraction:
 
     def advect(self, u, v, dt):
         """Advance c by dt with MAC face velocities u (n0 + 1, n1) and v (n0, n1 + 1)."""
-        c = self.c
-        np.greater(c, 0.5, out=self._cc)
-        sweeps = (self._x, self._y) if self.steps % 2 == 0 else (self._y, self._x)
-        fresh = self.normals_at == self.steps
-        self.normals_at = -1                  # the sweeps overwrite the normals
-        for k, sweep in enumerate(sweeps):
-            if k or not fresh:
-                reconstruct(c, self.dx, self.dy, self._nx, self._ny, self._al)
-            sweep(u, v, dt)
+        advect_kernel(self.c, u, v, dt, self.dx, self.dy, *self.kernel_args())
+        self.advected()
+
+    def kernel_args(self):
+        """advect_kernel's arguments after (c, u, v, dt, dx, dy), for this step."""
+        return (self._cc, self._nx, self._ny, self._al, self.flux_x, self.flux_y, self.steps % 2 == 0,
+                self.normals_at == self.steps)
+
+    def advected(self):
+        """Book a step made by advect_kernel: the sweeps overwrote the normals."""
+        self.normals_at = -1
         self.steps += 1
 
-    def reconstruct(self):
-        """The interface's normals and line constants for c as it is now, kept for the next step's
-        first sweep; returns (nx, ny, alpha), arrays the next advect overwrites."""
-        reconstruct(self.c, self.dx, self.dy, self._nx, self._ny, self._al)
-        self.normals_at = self.steps
-        return self._nx, self._ny, self._al
-
-    def _x(self, u, v, dt):
-        sweep_x(self.c, u, dt, self.dx, self.dy, self._cc, self._nx, self._ny, self._al, self.flux_x)
-
-    def _y(self, u, v, dt):
-        sweep_y(self.c, v, dt, self.dx, self.dy, self._cc, self._nx, self._ny, self._al, self.flux_y)

@@ -25,6 +25,8 @@ import numpy as np
 from numba import njit
 from numba.typed import List
 
+from .sums import mean
+
 
 @njit(cache=True, nogil=True)
 def _coarsen(bx, by, cx, cy):
@@ -394,21 +396,45 @@ class AggregationMultigrid:
         self.iterations = 0
         self.solves = 0
 
-    def solve(self, bu, bv, rhs, guess=None):
-        self._bx0[1:-1] = bu
-        self._by0[:, 1:-1] = bv
-        _setup(self.bx, self.by, self.S)
-        cinv = _coarse_inverse(self._bxc, self._byc)
-        b = self._b
-        b[1:-1, 1:-1] = rhs.mean() - rhs            # the positive operator's right-hand side, consistent
-        x0 = self._x0
-        # the last sub-step's pressure is a good start (-A x = -rhs: x is the pressure itself)
-        x0[1:-1, 1:-1] = 0.0 if guess is None else guess - guess.mean()
-        p, it, res = _pcg(self._bx0, self._by0, self.S, self.F2, self.E2, self.R2, self.rows, cinv, self.shapes[-1][1], self._r,
-                          self._z, b, x0, self.tol, self.max_iter, self.sweeps, self.over, self.accept)
+    def kernel_args(self):
+        """What mg_solve takes besides the system and the guess, in its order (for a caller that
+        solves inside its own numba function: vof2d.substep)."""
+        return (self._bx0, self._by0, self.bx, self.by, self.S, self.F2, self.E2, self.R2, self.rows, self._bxc,
+                self._byc, self.shapes[-1][1], self._r, self._z, self._b, self._x0, self.tol, self.max_iter,
+                self.sweeps, self.over, self.accept)
+
+    def count(self, it, res):
+        """Book one solve's iterations; a solve that failed (it < 0) raises PressureSolveError."""
         if it < 0:
             raise PressureSolveError(f"pressure multigrid-CG did not reach {self.tol:g} in {self.max_iter} iterations "
-                               f"(residual {res:.2e})")
+                                     f"(residual {res:.2e})")
         self.iterations += it
         self.solves += 1
-        return p[1:-1, 1:-1].copy()
+
+    def solve(self, bu, bv, rhs, guess=None):
+        p, it, res = mg_solve(bu, bv, rhs, np.zeros(rhs.shape) if guess is None else guess, *self.kernel_args())
+        self.count(it, res)
+        return p
+
+
+@njit(cache=True, nogil=True)
+def mg_solve(bu, bv, rhs, guess, bx0, by0, bx, by, S, F2, E2, R2, rows, bxc, byc, n1c, r, z, b, x0, tol, max_iter,
+             sweeps, over, accept):
+    """(p (n0, n1) zero mean, iterations, relative residual) of the system AggregationMultigrid.solve
+    describes, from `guess` (its mean removed); iterations -1: not solved."""
+    bx0[1:-1] = bu
+    by0[:, 1:-1] = bv
+    _setup(bx, by, S)
+    cinv = _coarse_inverse(bxc, byc)
+    m = mean(rhs)
+    n0, n1 = rhs.shape
+    for i in range(n0):                     # the positive operator's right-hand side, consistent
+        for j in range(n1):
+            b[i + 1, j + 1] = m - rhs[i, j]
+    # the last sub-step's pressure is a good start (-A x = -rhs: x is the pressure itself)
+    g = mean(guess)
+    for i in range(n0):
+        for j in range(n1):
+            x0[i + 1, j + 1] = guess[i, j] - g
+    p, it, res = _pcg(bx0, by0, S, F2, E2, R2, rows, cinv, n1c, r, z, b, x0, tol, max_iter, sweeps, over, accept)
+    return p[1:-1, 1:-1].copy(), it, res

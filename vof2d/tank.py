@@ -14,7 +14,9 @@ One sub-step:
      (Dodd & Ferrante's constant-coefficient split with an exact DCT solve was tried first:
      at 1000:1 its error is (rho_l/rho_g)(h w)^2, 55 % on the first sloshing frequency at 50
      cells, blow-up at 100.)
-Sub-steps are chosen inside the caller's step by the CFL, viscous and body-force limits.
+Sub-steps are chosen inside the caller's step by the CFL, viscous and body-force limits. The
+stages are numba functions (vof2d.substep); on the default multigrid solver a sub-step is one
+call that releases the GIL, so two tanks advance side by side on two threads.
 """
 from __future__ import annotations
 
@@ -24,15 +26,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from .advection import VolumeFraction
-from .faces import cell_fields, correct, explicit_update, mass_fluxes, max_abs, pressure_system, rotation_force
+from .faces import max_abs, pressure_system, rotation_force
 from .frame import TankMotion
-from .gravity import interface_force, mean_interface_potential
+from .gravity import mean_interface_potential
 from .loads import Loads, _extrapolate, momenta, substep_loads
 from .multigrid import PressureSolveError
 from .plic import reconstruct
-from .poisson import TANK_TOL, PressureSolver, close_divergence
+from .poisson import TANK_TOL, PressureSolver
 from .pressure import outside, point_pressures
-from .momentum import transport_momentum, viscous_forces
+from .substep import finish, predict, substep_multigrid
 
 
 @dataclass(frozen=True)
@@ -213,14 +215,6 @@ class Tank:
             fv[...] = 0.0
         return fu, fv
 
-    def _interface_force(self, motion):
-        """The uniform body force as the well-balanced interface force (vof2d.gravity), N/m^3."""
-        gx, gy = motion.uniform_acceleration(self.g)
-        nx, ny, al = self.vof.reconstruct()        # kept for the next step's first sweep
-        interface_force(self.vof.c, nx, ny, al, -0.5 * self.breadth, 0.0, self.dx, self.dy, gx, gy,
-                        self.liquid.density - self.gas.density, self._iu, self._iv)
-        return self._iu, self._iv
-
     def stable_substep(self, motion, umax=None):
         """The largest stable sub-step (s) under the motion; umax: the largest speed, if known."""
         umax = max_abs(self.u, self.v) if umax is None else umax
@@ -238,40 +232,42 @@ class Tank:
         return h
 
     def _substep(self, h, motion):
-        dx, dy = self.dx, self.dy
+        """One sub-step of h under the motion (vof2d.substep: on multigrid one numba call)."""
+        vof = self.vof
+        gx, gy = motion.uniform_acceleration(self.g)
         rl, rg = self.liquid.density, self.gas.density
-        rho_old, mu = self._rho_old, self._mu
-        cell_fields(self.vof.c, rg, rl, rg * self.gas.viscosity, rl * self.liquid.viscosity, rho_old, mu)
-        u, v = self.u, self.v
-        self.vof.advect(u, v, h)
-        mx, my = self._mx, self._my
-        mass_fluxes(u, v, self.vof.flux_x, self.vof.flux_y, h, dx, dy, rg, rl, mx, my)
-        # the face densities carried by the same mass fluxes as the momentum (they equal the
-        # averages of the new cell densities: the split's dilatation terms cancel over a step)
-        ru, rv = self._ru, self._rv
-        transport_momentum(u, v, rho_old, mx, my, dx, dy, rg, rl, self._us, self._vs, ru, rv)
-        viscous_forces(u, v, mu, dx, dy, self._fu, self._fv, self.walls == "slip")
-        bu, bv = self._rotation_force(motion)
-        iu, iv = self._interface_force(motion)
-        us, vs = self._us, self._vs
-        explicit_update(us, vs, self._fu, self._fv, iu, iv, ru, rv, bu, bv, h)
-        self._project(us, vs, ru, rv, h)
+        fields = (vof.c, *vof.kernel_args(), self.u, self.v, self._rho_old, self._mu, self._mx, self._my, self._us,
+                  self._vs, self._ru, self._rv, self._fu, self._fv, self._bu, self._bv, self._iu, self._iv, self._cu,
+                  self._cv, self._rhs, self.x_f, self.y_c, self.x_c, self.y_f, h, self.dx, self.dy, rg, rl,
+                  rg * self.gas.viscosity, rl * self.liquid.viscosity, self.walls == "slip", motion.phi_dot,
+                  motion.phi_ddot, gx, gy, -0.5 * self.breadth)
+        if self._poisson.method == "multigrid":
+            mg = self._poisson._mg
+            p, it, res = substep_multigrid(*fields, self.p, *mg.kernel_args())
+            vof.advected()
+            mg.count(it, res)
+        else:
+            predict(*fields)
+            vof.advected()
+            # pin the constant mode in the emptiest cell k: k then takes the round-off of the whole
+            # system in its divergence, and its indicator c_c is 0 in the VOF split, so that
+            # round-off moves no liquid
+            p = self._poisson.solve(self._cu, self._cv, self._rhs, int(np.argmin(vof.c)), self.p)
+            finish(self._us, self._vs, p, self._ru, self._rv, h, self.dx, self.dy, self.u, self.v)
+        vof.normals_at = vof.steps               # predict ended on the new c's normals
+        self.p = p
 
     def _project(self, us, vs, ru, rv, h):
         """div((1/rho) grad p) = div(u*)/h with the variable-coefficient operator (vof2d.poisson:
         direct, or multigrid-CG to a relative residual of TANK_TOL), then the leftover divergence
         closed exactly (poisson.close_divergence), so the corrected velocity is divergence-free
-        to round-off (what the VOF advection needs to conserve volume exactly)."""
-        # pin the constant mode in the emptiest cell k: k then takes the round-off of the whole
-        # system in its divergence, and its indicator c_c is 0 in the VOF split, so that
-        # round-off moves no liquid
+        to round-off (what the VOF advection needs to conserve volume exactly). For the starts
+        (impulsive_start, start_flow); a sub-step projects inside vof2d.substep."""
         k = int(np.argmin(self.vof.c))
         bu, bv, rhs = self._cu, self._cv, self._rhs
         pressure_system(us, vs, ru, rv, h, self.dx, self.dy, bu, bv, rhs)
         p = self._poisson.solve(bu, bv, rhs, k, self.p)
-        p -= p.mean()
-        correct(us, vs, p, ru, rv, h, self.dx, self.dy, self.u, self.v)
-        close_divergence(self.u, self.v, self.dx, self.dy)
+        finish(us, vs, p, ru, rv, h, self.dx, self.dy, self.u, self.v)
         self.p = p
 
     def advance(self, dt, motion: TankMotion, motion_end: TankMotion | None = None) -> Loads:
