@@ -10,13 +10,16 @@ harmonics over the record against the baseline's (what the lever moves).
 
 Levers:
   normals      the interface's normals made for the interface force kept for the next step's
-               first advection sweep (vof2d.advection.VolumeFraction.reconstruct): bit-identical,
+               first advection sweep (vof2d.advection.advect_kernel's `fresh`): bit-identical,
                the default;
   tol 1e-6     the pressure solve's relative residual (vof2d.poisson.TANK_TOL) 1e-6 instead of
                1e-7: measured and not taken (a tank settling to rest keeps spurious currents
                three times what tests/test_vof_tank.py allows; vof2d/poisson.py).
 
     python benchmarks/cell_step.py [--duration 20] [--repeat 5]
+
+The sub-step as one numba call (vof2d.substep, bit-identical) is not a switch here: run this
+script on a checkout before it (5a4e99d) and after for that lever.
 """
 from __future__ import annotations
 
@@ -32,17 +35,15 @@ from record import commit, header  # noqa: E402
 
 import vof2d.tank as vt  # noqa: E402
 from vof2d import Tank, TankMotion  # noqa: E402
-from vof2d.advection import VolumeFraction  # noqa: E402
 
 W, AMP, DT = 0.6, np.radians(2.0), 0.1
-KEEP_NORMALS = VolumeFraction.reconstruct
+KEEP_NORMALS = vt.Tank._substep
 
 
-def forget_normals(self):
-    """The lever off: the normals made, but not kept for the next step."""
-    out = KEEP_NORMALS(self)
-    self.normals_at = -1
-    return out
+def forget_normals(self, h, motion):
+    """The lever off: the normals made for the interface force, but not kept for the next step."""
+    KEEP_NORMALS(self, h, motion)
+    self.vof.normals_at = -1
 
 
 def roll(t):
@@ -51,7 +52,7 @@ def roll(t):
 
 def measure(cells, tol, normals, duration):
     vt.TANK_TOL = tol
-    VolumeFraction.reconstruct = KEEP_NORMALS if normals else forget_normals
+    vt.Tank._substep = KEEP_NORMALS if normals else forget_normals
     tank = Tank(46.92, 32.23, 0.37 * 32.23, cells=cells)
     while tank.t < 3.0 - 1e-9:
         tank.advance(DT, roll(tank.t), roll(tank.t + DT))
@@ -103,7 +104,7 @@ def main(argv=None):
                   f"({r['cpu_per_cell_step'] / base['cpu_per_cell_step'] - 1:+.1%}), {r['iterations']:.2f} iterations "
                   f"a solve; roll moment {abs(r['moment']):.6e} N m ({dm:+.3%}), sway force {abs(r['force']):.6e} N ({df:+.3%})")
     vt.TANK_TOL = default_tol
-    VolumeFraction.reconstruct = KEEP_NORMALS
+    vt.Tank._substep = KEEP_NORMALS
 
 
 if __name__ == "__main__":

@@ -23,13 +23,15 @@ from irf import DOFS
 from .ship import CumminsIntegrator, Ship
 
 
-# Threads a run advances its VOF sections on, side by side (each section's sub-steps are numba
-# kernels that release the GIL; the sections share nothing over a coupling step). None (the
-# default): one a section up to the machine's cores; a sweep's worker processes set 1, the cores
-# being the processes'. The Python between a sub-step's kernels holds the GIL, so two threads
-# gain little (benchmarks/tank_threads.py). The environment's HYBRID_TANK_THREADS sets it for a
-# command (1: one after the other).
-TANK_THREADS = int(os.environ["HYBRID_TANK_THREADS"]) if os.environ.get("HYBRID_TANK_THREADS", "").isdigit() else None
+# Threads a run advances its VOF sections on, side by side (each section's sub-step is one numba
+# call that releases the GIL, vof2d.substep; the sections share nothing over a coupling step, so
+# the answer is the same to the bit). 1 (the default): one after the other, which is as fast or
+# faster on this project's runs: in a coupled run a sub-step's Python around that call (the
+# sub-step limits, the motion's blend, the momenta and loads, the probes' pressures: about a
+# third of its time) holds the GIL, and `hybrid run ... --tank vof` side by side took 0.89 times
+# the speed (benchmarks/tank_threads.py). None: one a section up to the machine's cores. The
+# environment's HYBRID_TANK_THREADS sets it for a command (0: None).
+TANK_THREADS = (int(os.environ["HYBRID_TANK_THREADS"]) or None) if os.environ.get("HYBRID_TANK_THREADS", "").isdigit() else 1
 
 
 def tank_pool(tanks):
