@@ -136,7 +136,7 @@ def vof_frequencies(case, grid, seas, fill):
     return w
 
 
-def study_distances(case, table_curves, cells):
+def study_distances(case, curves, cells):
     """Lines: each beam-seas TD VOF curve's roll at the grid study's points against the study's
     grid-converged estimate (hybrid.grid_convergence.distance_lines), [] without a study."""
     from .grid_convergence import distance_lines, load_study
@@ -146,7 +146,7 @@ def study_distances(case, table_curves, cells):
         return []
     out = [f"TD VOF ({cells[0]} x {cells[1]}) at the grid study's points, against its grid-converged roll "
            f"({case.grid_study_path.name}):"]
-    for (seas, fill, way), (w, rao, settled, states, unc) in table_curves.items():
+    for (seas, fill, way), (w, rao, settled, states, unc) in curves.items():
         if seas != "beam" or way != "TD VOF":
             continue
         roll = {round(float(wi), 4): (math.degrees(abs(r[3])), st, math.degrees(u[3]))

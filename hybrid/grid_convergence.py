@@ -175,7 +175,7 @@ def distance_lines(study, fill, roll):
     rounded to 4 places: (deg/m, state, uncertainty deg/m)}) against the grid-converged estimate,
     the difference in % of the largest estimate at that filling (the peak the issue's tolerances
     are of). Points the curve lacks are left out; points without an estimate say so."""
-    pts = [pt for pt in (study or {}).get("points", []) if abs(pt["fill"] - fill) < 1e-9]
+    pts = points_at(study, fill)
     peak = max((pt["converged_deg_per_m"] for pt in pts if pt.get("converged_deg_per_m") is not None), default=None)
     out = []
     for pt in pts:
@@ -193,6 +193,11 @@ def distance_lines(study, fill, roll):
     return out
 
 
+def points_at(study, fill):
+    """The study's points at `fill` (a study may be None: none)."""
+    return [pt for pt in (study or {}).get("points", []) if abs(pt["fill"] - fill) < 1e-9]
+
+
 def study_frequencies(study, fill):
-    """The study's points at `fill` (rad/s, ascending), [] where it has none."""
-    return sorted(pt["omega_rad_s"] for pt in (study or {}).get("points", []) if abs(pt["fill"] - fill) < 1e-9)
+    """The study's points' frequencies at `fill` (rad/s, ascending), [] where it has none."""
+    return sorted(pt["omega_rad_s"] for pt in points_at(study, fill))

@@ -27,8 +27,8 @@ from .ship import CumminsIntegrator, Ship
 # call that releases the GIL, vof2d.substep; the sections share nothing over a coupling step, so
 # the answer is the same to the bit). 1 (the default): one after the other, which is as fast or
 # faster on this project's runs: in a coupled run a sub-step's Python around that call (the
-# sub-step limits, the motion's blend, the momenta and loads, the probes' pressures: about a
-# third of its time) holds the GIL, and `hybrid run ... --tank vof` side by side took 0.89 times
+# sub-step limits, the motion's blend, the momenta and loads, the probes' pressures) holds the
+# GIL, and `hybrid run ... --tank vof` side by side took 0.89 times
 # the speed (benchmarks/tank_threads.py). None: one a section up to the machine's cores. The
 # environment's HYBRID_TANK_THREADS sets it for a command (0: None).
 TANK_THREADS = (int(os.environ["HYBRID_TANK_THREADS"]) or None) if os.environ.get("HYBRID_TANK_THREADS", "").isdigit() else 1

@@ -117,3 +117,36 @@ def test_the_verdict_per_filling_names_the_points_a_grid_misses():
     assert grid_verdict(study, (24, 17)) == {}
     note = grid_note(study, (96, 68))
     assert "18 % not: 0.51 rad/s 2.60 %, 0.60 rad/s not determined; 37 % qualifies" in note
+
+
+def test_a_curve_is_measured_against_the_estimate_in_percent_of_the_fillings_peak(tmp_path):
+    """hybrid compare --quick and benchmarks/rao_cli.py print each VOF run at a study point against
+    the grid-converged roll, in % of the largest estimate at that filling (the peak the issue's
+    1 % and 2 % are of), and say where the study has no estimate; --quick's VOF frequencies are
+    the study's points of the filling."""
+    from hybrid.compare import QUICK, QUICK_VOF_BEAM, vof_frequencies
+    from hybrid.grid_convergence import distance_lines
+
+    study = {"points": [
+        {"fill": 0.37, "omega_rad_s": 0.42, "kind": "peak", "converged_deg_per_m": 2.0, "uncertainty_deg_per_m": 0.02},
+        {"fill": 0.37, "omega_rad_s": 0.60, "kind": "trough", "converged_deg_per_m": 0.05, "uncertainty_deg_per_m": 0.001},
+        {"fill": 0.37, "omega_rad_s": 0.72, "kind": "peak", "converged_deg_per_m": None, "convergence": "not determined"},
+        {"fill": 0.56, "omega_rad_s": 0.45, "kind": "peak", "converged_deg_per_m": 1.0, "uncertainty_deg_per_m": 0.01}]}
+    roll = {0.42: (2.01, "settled", 0.001), 0.6: (0.07, "beating", 0.01), 0.72: (1.3, "beating", 0.03)}
+    lines = distance_lines(study, 0.37, roll)
+    assert len(lines) == 3
+    assert "+0.50 % of the peak 2.000" in lines[0]
+    assert "+1.00 % of the peak 2.000" in lines[1] and "beating" in lines[1]   # 0.02 deg/m of a 2 deg/m peak
+    assert "no estimate" in lines[2]
+    assert distance_lines(study, 0.18, roll) == []
+
+    class Case:
+        grid_study_path = None
+
+    import json
+
+    Case.grid_study_path = tmp_path / "study.json"
+    Case.grid_study_path.write_text(json.dumps(study))
+    assert list(vof_frequencies(Case, QUICK, "beam", 0.37)) == [0.42, 0.60, 0.72]
+    assert tuple(vof_frequencies(Case, QUICK, "beam", 0.18)) == QUICK_VOF_BEAM
+    assert tuple(vof_frequencies(Case, QUICK, "head", 0.37)) == QUICK["vof_head"]

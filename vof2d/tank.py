@@ -16,7 +16,8 @@ One sub-step:
      cells, blow-up at 100.)
 Sub-steps are chosen inside the caller's step by the CFL, viscous and body-force limits. The
 stages are numba functions (vof2d.substep); on the default multigrid solver a sub-step is one
-call that releases the GIL, so two tanks advance side by side on two threads.
+call that releases the GIL (two tanks on two threads overlap only there: the Python around it,
+the sub-step loop below, holds the GIL).
 """
 from __future__ import annotations
 
