@@ -17,8 +17,10 @@ def commit():
     try:
         sha = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
                              check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True,
-                               text=True, check=True).stdout.strip()
+        # the records themselves left out: a record being written by `> records/x.txt` is one
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
+                                ":(exclude)benchmarks/records"], cwd=ROOT, capture_output=True, text=True,
+                               check=True).stdout.strip()
         return f"{sha} with uncommitted changes" if dirty else sha
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
