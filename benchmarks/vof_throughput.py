@@ -93,6 +93,11 @@ def main():
                     help="only the sway tank, interFoam and `hybrid tank` as whole commands, and their ratio")
     a = ap.parse_args()
     if a.vs_interfoam:
+        sys.path.insert(0, str(Path(__file__).parent))
+        from record import commit, header
+
+        print("\n".join(header(f"python benchmarks/vof_throughput.py --vs-interfoam --duration {a.duration:g}",
+                               f"the checkout at {commit()}", "printed by: benchmarks/vof_throughput.py")))
         vs_interfoam(a.duration)
         return
     k = np.pi / 1.0
