@@ -404,3 +404,40 @@ def test_a_motion_too_violent_for_the_grid_stops_instead_of_hanging():
     assert t.t == 0.0 and t.steps == 0
     t.advance(0.01, TankMotion(a_origin=(1.0, 0.0)))     # a sane motion afterwards still runs
     assert t.t == pytest.approx(0.01)
+
+
+def test_the_fused_sub_step_is_its_stages_called_one_by_one():
+    """vof2d.substep.substep_multigrid (one numba call a sub-step) against predict, the multigrid
+    solve and finish called one by one from Python: the same fields and loads to the bit, so the
+    fused call is only a way of calling the stages (a stage left out or reordered in it fails)."""
+    from vof2d import substep
+
+    def one_by_one(self, h, motion):
+        vof, mg = self.vof, self._poisson._mg
+        gx, gy = motion.uniform_acceleration(self.g)
+        rl, rg = self.liquid.density, self.gas.density
+        substep.predict(vof.c, *vof.kernel_args(), self.u, self.v, self._rho_old, self._mu, self._mx, self._my,
+                        self._us, self._vs, self._ru, self._rv, self._fu, self._fv, self._bu, self._bv, self._iu,
+                        self._iv, self._cu, self._cv, self._rhs, self.x_f, self.y_c, self.x_c, self.y_f, h, self.dx,
+                        self.dy, rg, rl, rg * self.gas.viscosity, rl * self.liquid.viscosity, self.walls == "slip",
+                        motion.phi_dot, motion.phi_ddot, gx, gy, -0.5 * self.breadth)
+        vof.advected()
+        p = mg.solve(self._cu, self._cv, self._rhs, self.p)
+        substep.finish(self._us, self._vs, p, self._ru, self._rv, h, self.dx, self.dy, self.u, self.v)
+        vof.normals_at = vof.steps
+        self.p = p
+
+    w = 0.9 * np.sqrt(9.81 * np.pi * np.tanh(np.pi * 0.35))
+    motion = lambda t: TankMotion(a_origin=(0.3 * np.sin(w * t), 0.0), phi=0.02 * np.sin(w * t),
+                                  phi_dot=0.02 * w * np.cos(w * t), phi_ddot=-0.02 * w * w * np.sin(w * t))
+    fused, split = Tank(1.0, 0.7, 0.35, cells=(40, 28)), Tank(1.0, 0.7, 0.35, cells=(40, 28))
+    split._substep = one_by_one.__get__(split)
+    for k in range(40):
+        a = fused.advance(0.05, motion(0.05 * k), motion(0.05 * (k + 1)))
+        b = split.advance(0.05, motion(0.05 * k), motion(0.05 * (k + 1)))
+        assert (a.force_x, a.force_y, a.moment) == (b.force_x, b.force_y, b.moment)
+    assert fused.steps == split.steps > 40
+    for name in ("u", "v", "p"):
+        assert np.array_equal(getattr(fused, name), getattr(split, name)), name
+    assert np.array_equal(fused.vof.c, split.vof.c)
+    assert np.max(np.abs(fused.u)) > 1e-3                 # it sloshed
