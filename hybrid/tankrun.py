@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import csv
 import math
+import time
 from pathlib import Path
 
 import h5py
@@ -234,6 +235,11 @@ def _check_interval(interval, step, where=""):
                         f"{step:g} s, or a smaller [run] time_step")
 
 
+# the HDF5 file is written at most this often (and at the end, or when the run stops): a row at
+# a time, with a resize and a flush each, was 1.2 s of the sway tank's 8 s
+WRITE_EVERY_S = 1.0
+
+
 def run_tank(spec, out_h5=None, out_csv=None, progress=True):
     """Run the tank case; returns the arrays written (dict). The tank marches on spec["time_step"]
     (march_step() over the run's duration if the spec has none), whatever spec["interval"] is."""
@@ -256,6 +262,19 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
     fcsv = open(out_csv, "w", newline="") if out_csv else None
     writer = csv.writer(fcsv) if fcsv else None
     rows, snaps, snap_t = [], [], []
+    queued, written = {}, [time.perf_counter()]       # rows not yet in the file, and when it was last written
+
+    def write_queued():
+        """The queued rows onto their datasets, one block each, and the file flushed."""
+        for d, vals in queued.items():
+            if vals:
+                n = d.shape[0]
+                d.resize(n + len(vals), axis=0)
+                d[n:] = np.asarray(vals)
+                vals.clear()
+        h5.flush()
+        written[0] = time.perf_counter()
+
     try:
         if h5:
             h5.attrs["input_toml"] = spec["source"]
@@ -280,6 +299,7 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
             kds = h5.create_dataset("kinetic_energy", shape=(0,), maxshape=(None,), dtype="f8")
             kds.attrs["units"] = "J/m"
             h5.flush()                   # a run stopped in its first step still leaves a readable file
+            queued.update({d: [] for d in (ds, vds, kds, sds, tds)})
         if writer:
             writer.writerow(columns)
             fcsv.flush()
@@ -320,15 +340,13 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
                     fcsv.flush()
                 snap = k % snap_every == 0 or k == n_out - 1
                 if h5:
-                    for d, val in ((ds, row), (vds, extra[:1]), (kds, extra[1:])):
-                        d.resize(d.shape[0] + 1, axis=0)
-                        d[-1] = val
+                    for d, val in ((ds, row), (vds, extra[0]), (kds, extra[1])):
+                        queued[d].append(val)
                     if snap:
-                        sds.resize(sds.shape[0] + 1, axis=0)
-                        sds[-1] = tank.vof.c
-                        tds.resize(tds.shape[0] + 1, axis=0)
-                        tds[-1] = tank.t
-                    h5.flush()
+                        queued[sds].append(tank.vof.c.copy())
+                        queued[tds].append(tank.t)
+                    if time.perf_counter() - written[0] > WRITE_EVERY_S:
+                        write_queued()
                 if snap:
                     snaps.append(tank.vof.c.copy())
                     snap_t.append(tank.t)
@@ -337,6 +355,7 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
             last = now
     finally:
         if h5:
+            write_queued()                   # a run stopped mid-way keeps every row it made
             h5.close()
         if fcsv:
             fcsv.close()
