@@ -339,17 +339,17 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
                     writer.writerow([f"{x:.9g}" for x in row])
                     fcsv.flush()
                 snap = k % snap_every == 0 or k == n_out - 1
+                if snap:
+                    snaps.append(tank.vof.c.copy())
+                    snap_t.append(tank.t)
                 if h5:
                     for d, val in ((ds, row), (vds, extra[0]), (kds, extra[1])):
                         queued[d].append(val)
                     if snap:
-                        queued[sds].append(tank.vof.c.copy())
+                        queued[sds].append(snaps[-1])
                         queued[tds].append(tank.t)
                     if time.perf_counter() - written[0] > WRITE_EVERY_S:
                         write_queued()
-                if snap:
-                    snaps.append(tank.vof.c.copy())
-                    snap_t.append(tank.t)
                 k += 1
             pending, pending_wet = np.maximum(pending, peak), np.maximum(pending_wet, wet)
             last = now

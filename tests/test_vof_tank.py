@@ -414,13 +414,7 @@ def test_the_fused_sub_step_is_its_stages_called_one_by_one():
 
     def one_by_one(self, h, motion):
         vof, mg = self.vof, self._poisson._mg
-        gx, gy = motion.uniform_acceleration(self.g)
-        rl, rg = self.liquid.density, self.gas.density
-        substep.predict(vof.c, *vof.kernel_args(), self.u, self.v, self._rho_old, self._mu, self._mx, self._my,
-                        self._us, self._vs, self._ru, self._rv, self._fu, self._fv, self._bu, self._bv, self._iu,
-                        self._iv, self._cu, self._cv, self._rhs, self.x_f, self.y_c, self.x_c, self.y_f, h, self.dx,
-                        self.dy, rg, rl, rg * self.gas.viscosity, rl * self.liquid.viscosity, self.walls == "slip",
-                        motion.phi_dot, motion.phi_ddot, gx, gy, -0.5 * self.breadth)
+        substep.predict(*self._stage_args(h, motion))
         vof.advected()
         p = mg.solve(self._cu, self._cv, self._rhs, self.p)
         substep.finish(self._us, self._vs, p, self._ru, self._rv, h, self.dx, self.dy, self.u, self.v)

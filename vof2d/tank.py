@@ -232,31 +232,31 @@ class Tank:
             h = min(h, self.max_substep)
         return h
 
-    def _substep(self, h, motion):
-        """One sub-step of h under the motion (vof2d.substep: on multigrid one numba call)."""
+    def _stage_args(self, h, motion):
+        """vof2d.substep.predict's arguments for a sub-step of h under the motion."""
         vof = self.vof
         gx, gy = motion.uniform_acceleration(self.g)
         rl, rg = self.liquid.density, self.gas.density
-        fields = (vof.c, *vof.kernel_args(), self.u, self.v, self._rho_old, self._mu, self._mx, self._my, self._us,
-                  self._vs, self._ru, self._rv, self._fu, self._fv, self._bu, self._bv, self._iu, self._iv, self._cu,
-                  self._cv, self._rhs, self.x_f, self.y_c, self.x_c, self.y_f, h, self.dx, self.dy, rg, rl,
-                  rg * self.gas.viscosity, rl * self.liquid.viscosity, self.walls == "slip", motion.phi_dot,
-                  motion.phi_ddot, gx, gy, -0.5 * self.breadth)
+        return (vof.c, *vof.kernel_args(), self.u, self.v, self._rho_old, self._mu, self._mx, self._my, self._us,
+                self._vs, self._ru, self._rv, self._fu, self._fv, self._bu, self._bv, self._iu, self._iv, self._cu,
+                self._cv, self._rhs, self.x_f, self.y_c, self.x_c, self.y_f, h, self.dx, self.dy, rg, rl,
+                rg * self.gas.viscosity, rl * self.liquid.viscosity, self.walls == "slip", motion.phi_dot,
+                motion.phi_ddot, gx, gy, -0.5 * self.breadth)
+
+    def _substep(self, h, motion):
+        """One sub-step of h under the motion (vof2d.substep: on multigrid one numba call)."""
+        vof = self.vof
         if self._poisson.method == "multigrid":
             mg = self._poisson._mg
-            p, it, res = substep_multigrid(*fields, self.p, *mg.kernel_args())
+            p, it, res = substep_multigrid(*self._stage_args(h, motion), self.p, *mg.kernel_args())
             vof.advected()
             mg.count(it, res)
+            self.p = p
         else:
-            predict(*fields)
+            predict(*self._stage_args(h, motion))
             vof.advected()
-            # pin the constant mode in the emptiest cell k: k then takes the round-off of the whole
-            # system in its divergence, and its indicator c_c is 0 in the VOF split, so that
-            # round-off moves no liquid
-            p = self._poisson.solve(self._cu, self._cv, self._rhs, int(np.argmin(vof.c)), self.p)
-            finish(self._us, self._vs, p, self._ru, self._rv, h, self.dx, self.dy, self.u, self.v)
+            self._solve(self._us, self._vs, self._ru, self._rv, h)
         vof.normals_at = vof.steps               # predict ended on the new c's normals
-        self.p = p
 
     def _project(self, us, vs, ru, rv, h):
         """div((1/rho) grad p) = div(u*)/h with the variable-coefficient operator (vof2d.poisson:
@@ -264,10 +264,16 @@ class Tank:
         closed exactly (poisson.close_divergence), so the corrected velocity is divergence-free
         to round-off (what the VOF advection needs to conserve volume exactly). For the starts
         (impulsive_start, start_flow); a sub-step projects inside vof2d.substep."""
-        k = int(np.argmin(self.vof.c))
-        bu, bv, rhs = self._cu, self._cv, self._rhs
-        pressure_system(us, vs, ru, rv, h, self.dx, self.dy, bu, bv, rhs)
-        p = self._poisson.solve(bu, bv, rhs, k, self.p)
+        pressure_system(us, vs, ru, rv, h, self.dx, self.dy, self._cu, self._cv, self._rhs)
+        self._solve(us, vs, ru, rv, h)
+
+    def _solve(self, us, vs, ru, rv, h):
+        """The pressure of the system in _cu, _cv, _rhs from the last one, and the velocity it
+        corrects (vof2d.substep.finish)."""
+        # pin the constant mode in the emptiest cell k (the direct solves): k then takes the
+        # round-off of the whole system in its divergence, and its indicator c_c is 0 in the VOF
+        # split, so that round-off moves no liquid
+        p = self._poisson.solve(self._cu, self._cv, self._rhs, int(np.argmin(self.vof.c)), self.p)
         finish(us, vs, p, ru, rv, h, self.dx, self.dy, self.u, self.v)
         self.p = p
 
