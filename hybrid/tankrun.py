@@ -236,7 +236,7 @@ def _check_interval(interval, step, where=""):
 
 
 # the HDF5 file is written at most this often (and at the end, or when the run stops): a row at
-# a time, with a resize and a flush each, was 1.2 s of the sway tank's 8 s
+# a time, with a resize and a flush each, was a noticeable part of `hybrid tank` on the sway tank
 WRITE_EVERY_S = 1.0
 
 
