@@ -137,6 +137,35 @@ def build_parser():
     c.add_argument("--out")
     c.add_argument("--quiet", action="store_true")
     c.set_defaults(command="compare")
+    e = sub.add_parser("sea", help="a sea state's statistics and most probable maxima over seeds (irregular waves)")
+    e.add_argument("case")
+    e.add_argument("--hs", type=number("hs"), help="significant wave height, m (jonswap, pm)")
+    e.add_argument("--tp", type=number("duration"), help="peak period, s (jonswap, pm)")
+    e.add_argument("--peak-enhancement", "--gamma-jonswap", dest="peak_enhancement", type=number("hs"),
+                   help="JONSWAP peak enhancement factor gamma (default 3.3)")
+    e.add_argument("--spectrum", default="jonswap",
+                   help="jonswap (default), pm (Pierson-Moskowitz) or FILE.csv (omega_rad_s, S_m2s_per_rad; its own Hs "
+                        "and Tp)")
+    e.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"),
+                   help="filling, a fraction of the tank height (default: the case's first)")
+    e.add_argument("--tank", choices=TANK_MODELS, help="tank model (default: the case's)")
+    e.add_argument("--heading", type=number("heading_deg"), default=90.0, help="deg, direction waves travel to: 90 beam")
+    e.add_argument("--seeds", type=number("count"), default=10, help="realisations (default 10)")
+    e.add_argument("--duration", type=number("duration"), default=10800.0,
+                   help="s simulated per realisation, and the duration of the most probable maxima (default 10800)")
+    e.add_argument("--root-seed", type=number("count"), default=1,
+                   help="entropy of the SeedSequence the realisations' seeds are spawned from (default 1)")
+    e.add_argument("--roll-damping-ratio", "--gamma", dest="roll_damping_ratio", type=number("roll_damping_ratio"),
+                   help="roll damping ratio, a fraction of critical (default: the case's)")
+    e.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping_ratio", type=number("tank_damping_ratio"),
+                   help="damping ratio of the linear sloshing modes")
+    e.add_argument("--vof-cells", type=number("count"), nargs=2, metavar=("NX", "NY"),
+                   help="VOF tanks: cells of each section across and up (default: the case's)")
+    e.add_argument("--jobs", type=number("count"), default=1, help="parallel processes (default 1)")
+    e.add_argument("--scheduler", help="address of a Dask distributed scheduler")
+    e.add_argument("--out", help="output folder (default results/CASE/sea_...)")
+    e.add_argument("--quiet", action="store_true")
+    e.set_defaults(command="sea")
     n = sub.add_parser("tanks", help="natural frequencies of the tanks (seed 002 Table I) and the free-surface GM loss")
     n.add_argument("case")
     n.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"), action="extend", nargs="+",
@@ -193,10 +222,10 @@ def refuse_ignored(args, model):
     if domain == "multisine":
         rules += [("amplitude", "--amplitude", "the multisine sea's height is --hs; give that instead"),
                   ("start", "--start", "a multisine run starts from rest with its sea ramped up; leave it out")]
-    if domain != "multisine":
+    if domain not in ("multisine", "sea"):
         rules += [(n, f"--{n}", "sets the multisine sea; give --domain multisine or leave it out")
                   for n in ("hs", "periods")]
-    if domain != "time":
+    if domain not in ("time", "sea"):
         rules += [(n, f"--{n}", f"spreads one run per frequency over workers; --domain {domain} has none to "
                    "spread: leave it out") for n in ("jobs", "scheduler")]
     for name, flag, why in rules:

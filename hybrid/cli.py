@@ -248,6 +248,62 @@ def cmd_compare(args):
     return 3 if implausible else 0
 
 
+def cmd_sea(args):
+    from .sea import impact_line, run_sea_state, sea_state_of, table_lines, write_impacts, write_statistics
+    from .sea_plots import (plot_exceedance, plot_gumbel, plot_impacts, plot_mpm_vs_seeds, plot_return_level,
+                            plot_spectra)
+    from .seastate import components_for
+    from .setup import plane_for_heading
+    from .sweep import exact
+
+    case = load_case(args.case)
+    model = _model(args, case)
+    args.domain = "sea"
+    refuse_ignored(args, model)
+    sea = sea_state_of(args)
+    if args.duration < 600:
+        raise InputError(f"--duration {args.duration:g}: a realisation needs at least 600 s (the start-up cut is "
+                         "100 s or more); give 10800 for 3 hours")
+    setup = _setup(args, case)
+    tag = "_".join(["sea", sea.words(), setup.model] + ([] if setup.fill is None else [f"fill{exact(setup.fill, 0, 100)}"])
+                   + [f"h{exact(args.heading)}", f"d{args.duration:g}", f"e{args.root_seed}"]
+                   + ([f"g{args.roll_damping_ratio:g}"] if args.roll_damping_ratio is not None else [])
+                   + ([f"z{args.tank_damping_ratio:g}"] if args.tank_damping_ratio is not None else [])
+                   + ([f"c{args.vof_cells[0]}x{args.vof_cells[1]}"] if args.vof_cells else []))
+    out = writable(Path(args.out) if args.out else _out_dir(case, None) / tag)
+    lo, hi, kept = sea.band(setup.ship.database.omega)
+    print(f"{case.name}: {sea.words()} (Hs {sea.significant_height:.3g} m, Tp {sea.peak_period:.3g} s), heading "
+          f"{args.heading:g} deg, tanks {setup.model}" + ("" if setup.fill is None else f" at {100 * setup.fill:g} %")
+          + f"; {args.seeds} seeds of {args.duration:g} s; {components_for(args.duration, (lo, hi))} components in "
+          f"{lo:.3g}-{hi:.3g} rad/s ({100 * kept:.2f} % of m0)", flush=True)
+    records, rows, left, impacts, spectra, specs, results, wall = run_sea_state(
+        case.path, setup, sea, out, seeds=args.seeds, duration=args.duration, entropy=args.root_seed,
+        heading_deg=args.heading, tank_damping_ratio=args.tank_damping_ratio,
+        roll_damping_ratio=args.roll_damping_ratio, jobs=args.jobs, scheduler=args.scheduler, progress=not args.quiet)
+    print(f"start-up cut {records.cut_why}; {records.analysed_s:.0f} s analysed per seed")
+    print("\n".join(table_lines(rows, args.seeds, args.duration)))
+    if left:
+        print(f"not excited by this sea (std below 1e-9 of their unit), left out: {', '.join(left)}")
+    files = [write_statistics(out / "statistics.csv", rows)]
+    main = "pitch_deg" if plane_for_heading(args.heading) == "longitudinal" else "roll_deg"
+    row = next(r for r in rows if r.quantity == main)
+    title = f"{case.name}: {sea.words()}, {setup.model} tanks" + ("" if setup.fill is None else f" {100 * setup.fill:g} %")
+    files += [plot_spectra(out / "spectra.png", records, sea, spectra, main, title),
+              plot_exceedance(out / "exceedance.png", records, row, args.duration, title),
+              plot_gumbel(out / "gumbel.png", records, row, title),
+              plot_return_level(out / "return_level.png", records, main, title)]
+    if args.seeds >= 3:                  # the MPM from 2, 3, ... seeds: needs a few to show a trend
+        files.append(plot_mpm_vs_seeds(out / "mpm_vs_seeds.png", records, main, args.duration, title))
+    if impacts:
+        print("\n".join(impact_line(r) for r in impacts))
+        files += [write_impacts(out / "impacts.csv", impacts), plot_impacts(out / "impacts.png", impacts, title)]
+    cpu = sum(records.cpu_s)
+    print(f"cost: {cpu:.0f} CPU-s for {args.seeds} realisations ({cpu / args.seeds:.1f} CPU-s, "
+          f"{args.duration / (cpu / args.seeds):.0f} s simulated per CPU-s); this command's runs {wall:.0f} s wall")
+    print("\n".join(str(f) for f in files))
+    return 0
+
+
 def cmd_collide(args):
     from tqdm import tqdm
 
@@ -290,7 +346,7 @@ def cmd_collide(args):
 
 
 COMMANDS = {"bem": cmd_bem, "irf": cmd_irf, "tank": cmd_tank, "run": cmd_run, "rao": cmd_rao,
-            "compare": cmd_compare, "tanks": cmd_tanks, "collide": cmd_collide}
+            "compare": cmd_compare, "tanks": cmd_tanks, "collide": cmd_collide, "sea": cmd_sea}
 
 
 def _terminated(signum, frame):

@@ -172,14 +172,47 @@ class IrregularResult:
     impacts = RegularResult.impacts
 
 
+@dataclass
+class SeaResult:
+    """One realisation of a sea state (hybrid.runs.run_sea): its statistics come from its time
+    histories after cut_s (hybrid.extremes, hybrid.sea)."""
+    duration: float
+    wall_time: float
+    cut: float                     # s: the start-up transient cut from the record
+    cut_why: str
+    band: tuple                    # rad/s, of the sea's components
+    band_energy: float             # the fraction of the spectrum's m0 inside the band
+    components: int
+    history: dict | None = None
+    cost: dict | None = None
+    spec: dict | None = None
+    provenance: dict | None = None
+    implausible: str | None = None
+
+    _JSON = {"duration": "duration_s", "wall_time": "wall_time_s", "cut": "cut_s", "cut_why": "cut_why",
+             "band": "band_rad_s", "band_energy": "band_energy", "components": "components", "implausible": "implausible"}
+
+    def to_json(self):
+        return {"kind": "sea", **{k: getattr(self, f) for f, k in self._JSON.items()}, "band_rad_s": list(self.band),
+                **(self.cost or {}), "wall_time_s": self.wall_time, **_stored(self)}
+
+    settled = True
+    cpu_time = RegularResult.cpu_time
+
+
 def _stored(rec):
     return {k: getattr(rec, k) for k in ("spec", "provenance") if getattr(rec, k) is not None}
 
 
 def _from_json(d):
     """The record a stored JSON dict holds; KeyError / TypeError / ValueError if it is not one."""
-    cls = IrregularResult if "coherence" in d else RegularResult
+    cls = SeaResult if d.get("kind") == "sea" else IrregularResult if "coherence" in d else RegularResult
     kw = {f: d[k] for f, k in cls._JSON.items() if k in d}      # a required one missing: TypeError below
+    if cls is SeaResult:
+        kw["band"] = tuple(kw["band"])
+        taken = set(cls._JSON.values()) | {"kind"}
+        return cls(**kw, spec=d.get("spec"), provenance=d.get("provenance"),
+                   cost={k: v for k, v in d.items() if k not in taken and k not in ("spec", "provenance")} or None)
     kw.update({f: np.asarray(d[k], float) for f, k in getattr(cls, "_ARRAYS", {}).items() if d.get(k) is not None})
     kw["rao"] = np.asarray(d["rao_real"], float) + 1j * np.asarray(d["rao_imag"], float)
     taken = set(cls._JSON.values()) | set(getattr(cls, "_ARRAYS", {}).values()) | {"rao_real", "rao_imag"}

@@ -156,3 +156,47 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_de
     why = "; ".join(filter(None, [why, implausible(np.zeros(6), np.zeros(6), rotations)])) or None
     rec.flush(complete=True, implausible=why or "", **cost)
     return IrregularResult(w, rao, coh, see, duration, run.wall_time, h, cost, implausible=why)
+
+
+SEA_RAMP_PEAK_PERIODS = 2.0   # the sea's force ramped up over this many peak periods
+
+
+def run_sea(setup: Setup, sea, *, heading_deg=90.0, duration=10800.0, entropy=0, index=0, path=None, progress=None,
+            plane="transverse", key=None):
+    """One realisation of a sea state (hybrid.seastate.SeaState): seed SeedSequence(entropy,
+    spawn_key=(index,)), its components in the band the sea carries, as many as keep the record
+    from repeating within `duration`, the force ramped up over SEA_RAMP_PEAK_PERIODS peak periods.
+    Returns a SeaResult whose cut_s is where the statistics start (seastate.transient_cut)."""
+    from threadpoolctl import threadpool_limits
+
+    from .results import SeaResult
+    from .seastate import components_for, seed_of, transient_cut
+    from .waves import IrregularWave
+
+    db = setup.ship.database
+    lo, hi, kept = sea.band(db.omega)
+    n = components_for(duration, (lo, hi))
+    ramp = SEA_RAMP_PEAK_PERIODS * sea.peak_period
+    dt = setup.case.simulation.max_dt
+    wave = IrregularWave(sea.significant_height, sea.peak_period, sea.peak_enhancement, heading_deg,
+                         seed=seed_of(entropy, index), components=n, ramp_time=ramp, band=(lo, hi),
+                         density=sea.density).bind(db)
+    tanks = setup.tanks(plane)
+    cut, why = transient_cut(setup.free_modes(heading_deg), ramp)
+    if cut >= 0.5 * duration:
+        from .checks import InputError
+
+        raise InputError(f"--duration {duration:g}: the start-up cut is {why}, more than half the run; give a "
+                         f"duration of at least {2 * cut:.0f} s")
+    inputs = {"sea": sea.words(), "heading_deg": heading_deg, "duration_s": duration, "seed_entropy": int(entropy),
+              "seed_index": int(index), "dt_s": dt, "components": n, "band_rad_s": [lo, hi], **setup.inputs(),
+              "case": str(setup.case.path), **({"run_key": key} if key else {})}
+    rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks), inputs, **pressure_columns(tanks))
+    run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
+    # BLAS on one thread: the wave force's matrix product then sums in one order, so a realisation
+    # is the same to the bit in a pool worker and alone (and two threads gained 9 % for twice the CPU)
+    with threadpool_limits(1, user_api="blas"):
+        h = run.run(duration, progress)
+    cost = run.timing_attrs()
+    rec.flush(complete=True, cut_s=cut, cut_why=why, band_energy=kept, **cost)
+    return SeaResult(duration, run.wall_time, cut, why, (lo, hi), kept, n, h, cost)

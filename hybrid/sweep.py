@@ -145,6 +145,42 @@ class MultisineSpec:
         return result.omega[keep], result.rao[keep], result.coherence[keep]
 
 
+@dataclass(frozen=True)
+class SeaStateSpec:
+    """One realisation of a sea state (hybrid.runs.run_sea): the sea (hybrid.seastate.SeaState's
+    fields), its heading and duration, and the seed: SeedSequence(entropy, spawn_key=(index,))."""
+    hs: float | None                 # m (None: a table's own)
+    tp: float | None                 # s
+    duration: float                  # s
+    entropy: int                     # the root seed of the sea's realisations
+    index: int                       # which realisation
+    peak_enhancement: float = 3.3
+    spectrum: str = "jonswap"
+    table: tuple | None = None       # ((omega, ...), (S, ...)) rad/s, m^2 s/rad for spectrum "table"
+    model: str = "linear"
+    fill: float | None = None
+    heading_deg: float = 90.0
+    tank_damping_ratio: float | None = None
+    roll_damping_ratio: float | None = None
+    vof_cells: tuple | None = None
+    vof_max_substep: float | None = None
+
+    __post_init__ = _check_spec
+
+    def sea(self):
+        from .seastate import SeaState
+
+        return SeaState(self.hs, self.tp, self.peak_enhancement, self.spectrum, self.table)
+
+    @property
+    def key(self):
+        parts = _key_parts(self)
+        parts.append(f"sea-{self.sea().words()}-d{self.duration:g}-e{self.entropy}-r{self.index}")
+        return "_".join(parts)
+
+    setup_key = RunSpec.setup_key
+
+
 _setups = {}
 
 
@@ -168,7 +204,12 @@ def run_one(case_path, spec: RunSpec, run_dir, prov=None):
                                   roll_damping_ratio=spec.roll_damping_ratio, vof_cells=spec.vof_cells,
                                   vof_max_substep=spec.vof_max_substep)
     setup, path, plane = _setups[ck], run_dir / f"{stem}.h5", plane_for_heading(spec.heading_deg)
-    if isinstance(spec, MultisineSpec):
+    if isinstance(spec, SeaStateSpec):
+        from .runs import run_sea
+
+        res = run_sea(setup, spec.sea(), heading_deg=spec.heading_deg, duration=spec.duration, entropy=spec.entropy,
+                      index=spec.index, path=path, plane=plane, key=spec.key)
+    elif isinstance(spec, MultisineSpec):
         from .runs import run_irregular
 
         dt = spec.period / math.ceil(spec.period / setup.case.simulation.max_dt - 1e-9)
@@ -256,9 +297,14 @@ def _ignore_interrupt():
 
     from . import simulate
 
+    from threadpoolctl import threadpool_limits
+
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)     # the client's terminate() ends a worker at once
     simulate.TANK_THREADS = 1                         # the cores are the pool's processes, whatever the environment
+    # and BLAS's threads too: two workers each spinning two OpenBLAS threads on 2 cores ran a sea
+    # state's 2,600-component wave force 3.4 times slower than one worker alone
+    threadpool_limits(1, user_api="blas")
 
 
 def _run_caught(args):

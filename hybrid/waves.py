@@ -87,6 +87,8 @@ class IrregularWave:
     band: tuple | None = None
     period: float | None = None      # s: components on the harmonics of this period (a periodic
                                      # random-phase multisine, for leakage-free one-run RAOs)
+    density: object = None           # S(w) (m^2 s/rad), a callable in place of the named spectrum
+                                     # (hybrid.seastate.SeaState.density); seed may then be a SeedSequence
 
     def bind(self, db):
         rng = np.random.default_rng(self.seed)
@@ -103,7 +105,9 @@ class IrregularWave:
             dw = edges[1] - edges[0]
             self.omegas = edges[:-1] + dw * rng.uniform(0.05, 0.95, self.components)
         n = self.omegas.size
-        if self.spectrum == "white":
+        if self.density is not None:
+            s = np.asarray(self.density(self.omegas), float)
+        elif self.spectrum == "white":
             s = np.full(n, self.hs**2 / 16.0 / (hi - lo))
         elif self.spectrum == "jonswap":
             s = jonswap(self.omegas, self.hs, self.tp, self.peak_enhancement)
@@ -120,3 +124,21 @@ class IrregularWave:
 
     def force(self, t):
         return ramp(t, self.ramp_time) * np.real(np.exp(1j * self.omegas * t) @ self._f)
+
+
+@dataclass
+class ComponentWave:
+    """A long-crested wave given by its components: eta(t) = sum Re(c_k exp(i w_k t)), c_k complex
+    amplitudes (m) at omegas (rad/s); a design wave (hybrid.design_wave) is one."""
+    omegas: np.ndarray
+    amplitudes: np.ndarray            # complex, m
+    heading_deg: float
+    ramp_time: float = 0.0
+
+    def bind(self, db):
+        self._c = np.asarray(self.amplitudes, complex)
+        self._f = self._c[:, None] * excitation(db, self.omegas, self.heading_deg)
+        return self
+
+    elevation = IrregularWave.elevation
+    force = IrregularWave.force
