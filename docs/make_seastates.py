@@ -1,6 +1,6 @@
 """Regenerate docs/seastates.md and its figures: the FPSO in irregular beam seas.
 
-    python docs/make_seastates.py [--jobs 2] [--vof-seeds 2] [--vof-duration 10800] [--skip-vof]
+    python docs/make_seastates.py [--jobs 2] [--vof-seeds 2] [--vof-duration 5400] [--skip-vof]
 
 Runs (each a resumable `hybrid sea` sweep under results/seastates/, so a second call reads the
 finished realisations back):
@@ -29,6 +29,7 @@ FIG = DOCS / "figures" / "seastates"
 RESULTS = ROOT / "results" / "seastates"
 CASE = ROOT / "cases" / "fpso.toml"
 FILLS = (0.18, 0.37, 0.56)
+MPM_DURATION = 10800.0      # s: every most probable maximum here is over 3 hours, whatever the runs' length
 MODELS = (("rigid", "frozen"), ("linear", "linear"), ("vof", "VOF 96 x 68"))
 
 
@@ -37,17 +38,16 @@ def sea_run(setup, sea, out, seeds, duration, jobs):
 
     t0 = time.perf_counter()
     records, rows, left, impacts, spectra, specs, results, wall = run_sea_state(
-        str(CASE), setup, sea, out, seeds=seeds, duration=duration, entropy=1, jobs=jobs, progress=True)
+        str(CASE), setup, sea, out, seeds=seeds, duration=duration, entropy=1, jobs=jobs, progress=True,
+        mpm_duration=MPM_DURATION)
     return {"records": records, "rows": {r.quantity: r for r in rows}, "impacts": impacts, "spectra": spectra,
             "cpu": sum(records.cpu_s), "wall": time.perf_counter() - t0, "seeds": seeds, "duration": duration}
 
 
 def fmt_iv(v, lo, hi, spec=".3f"):
-    if not math.isfinite(v):
-        return "n/a"
-    if not (math.isfinite(lo) and math.isfinite(hi)):
-        return f"{v:{spec}}"
-    return f"{v:{spec}} [{lo:{spec}}, {hi:{spec}}]"
+    from hybrid.sea import interval_text
+
+    return interval_text(v, lo, hi, spec) if math.isfinite(v) else "n/a"
 
 
 def stats_table(runs, quantities):
@@ -67,12 +67,35 @@ def stats_table(runs, quantities):
     return lines
 
 
+def plot_models(path, runs):
+    """Roll std and 3-hour MPM (Rayleigh and Gumbel routes) per filling, frozen / linear / VOF, with
+    their 95 % intervals."""
+    from hybrid.plots import plt
+    from hybrid.sea_plots import finish
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for k, (model, label) in enumerate(MODELS):
+        fills = [f for f in FILLS if (f, model) in runs]
+        if not fills:
+            continue
+        rows = [runs[f, model]["rows"]["roll_deg"] for f in fills]
+        x = np.array([100 * f for f in fills]) + 1.2 * (k - 1)
+        for ax, names in ((axes[0], ("std",)), (axes[1], ("mpm_rayleigh", "mpm_gumbel"))):
+            for j, n in enumerate(names):
+                v = np.array([[getattr(r, n), getattr(r, f"{n}_lo"), getattr(r, f"{n}_hi")] for r in rows])
+                ax.errorbar(x + 0.5 * j, v[:, 0], yerr=[v[:, 0] - v[:, 1], v[:, 2] - v[:, 0]], fmt="os"[j],
+                            color=f"C{k}", capsize=3, label=f"{label}" + (f", {n[4:]}" if n != "std" else ""))
+    axes[0].set(xlabel="filling (%)", ylabel="roll std (deg)", title="roll std, Hs 4 m, Tp 12 s, beam")
+    axes[1].set(xlabel="filling (%)", ylabel="roll MPM over 3 h (deg)", title="most probable maximum")
+    return finish(fig, path, axes, legend=7)
+
+
 def main(argv=None):
     global FIG, RESULTS
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--vof-seeds", type=int, default=2)
-    ap.add_argument("--vof-duration", type=float, default=10800.0)
+    ap.add_argument("--vof-duration", type=float, default=5400.0)
     ap.add_argument("--skip-vof", action="store_true")
     ap.add_argument("--seeds", type=int, default=10, help="seeds of the frozen and linear runs (a smoke run: fewer)")
     ap.add_argument("--duration", type=float, default=10800.0, help="s per realisation of the frozen and linear runs")
@@ -84,7 +107,7 @@ def main(argv=None):
         FIG = RESULTS / "figures"
 
     from hybrid.case import load_case
-    from hybrid.design_wave import linear_check, run_design_wave
+    from hybrid.design_wave import run_design_wave
     from hybrid.sea_plots import plot_exceedance, plot_gumbel, plot_spectra
     from hybrid.seastate import SeaState
     from hybrid.setup import Setup
@@ -120,15 +143,15 @@ def main(argv=None):
            f"{100 * (eta.mean() / (sea2.significant_height / 4) - 1):+.2f} % from Hs / 4 (seed to seed "
            f"{100 * eta.std(ddof=1) / eta.mean():.2f} %): what the time domain's std carries above the spectral "
            "one is mostly the realised sea's own, not the response's.", ""]
-    png = plot_exceedance(FIG / "hs2_linear37_exceedance.png", ex["records"], r, args.duration,
+    png = plot_exceedance(FIG / "hs2_linear37_exceedance.png", ex["records"], r, MPM_DURATION,
                           "Hs 2 m, Tp 12 s, linear tanks 37 %: roll")
     md += [f"![roll exceedance](figures/seastates/{png.name})", ""]
 
     # 2. the design sea state per filling and model
     sea4 = SeaState(4.0, 12.0)
     runs = {}
-    for fill in FILLS:
-        for model, label in MODELS:
+    for model, label in MODELS:          # the VOF runs, the long ones, last
+        for fill in FILLS:
             if model == "vof" and args.skip_vof:
                 continue
             seeds, dur = (args.vof_seeds, args.vof_duration) if model == "vof" else (args.seeds, args.duration)
@@ -145,7 +168,9 @@ def main(argv=None):
                  if (fill, model) in runs]
     md += stats_table(rows, ["roll_deg"]) + [""]
     md += stats_table(rows, ["aft_eta_port_m", "fore_eta_port_m"]) + [""]
-    md += ["What the VOF tanks change, roll MPM by the Gumbel route against the linear tanks':", ""]
+    md += ["What the VOF tanks change against the linear tanks (roll std, and the 3-hour MPM by the Rayleigh "
+           "route, whose interval rests on the std's; the Gumbel route's, from the seeds' maxima alone, is in the "
+           "table above):", ""]
     for fill in FILLS:
         if (fill, "vof") not in runs:
             continue
@@ -179,6 +204,15 @@ def main(argv=None):
             png = plot_spectra(FIG / f"hs4_vof{round(100 * fill)}_spectra.png", run["records"], sea4, run["spectra"],
                                "roll_deg", f"Hs 4 m, Tp 12 s, VOF {round(100 * fill)} %")
             md += ["", f"![spectra VOF {round(100 * fill)} %](figures/seastates/{png.name})"]
+    png = plot_models(FIG / "hs4_models.png", runs)
+    md += ["", f"![frozen, linear and VOF tanks](figures/seastates/{png.name})"]
+    for fill in FILLS:
+        if (fill, "vof") in runs and runs[fill, "vof"]["impacts"]:
+            from hybrid.sea_plots import plot_impacts
+
+            png = plot_impacts(FIG / f"hs4_vof{round(100 * fill)}_impacts.png", runs[fill, "vof"]["impacts"],
+                               f"Hs 4 m, Tp 12 s, VOF {round(100 * fill)} %: impacts per hour")
+            md += ["", f"![impacts VOF {round(100 * fill)} %](figures/seastates/{png.name})"]
     run = runs[0.18, "linear"]
     png = plot_gumbel(FIG / "hs4_linear18_gumbel.png", run["records"], run["rows"]["roll_deg"],
                       "Hs 4 m, Tp 12 s, linear tanks 18 %: roll")
@@ -193,7 +227,6 @@ def main(argv=None):
            "design wave's CPU-s (VOF) |", "|---|---|---|---|---|---|"]
     for fill in FILLS:
         target = math.radians(runs[fill, "linear"]["rows"]["roll_deg"].mpm_rayleigh)
-        assert abs(linear_check(setup("linear", fill), sea4, 3, target) / target - 1) < 1e-9
         _, _, lin, _ = run_design_wave(setup("linear", fill), sea4, 3, target)
         cells = [f"{round(100 * fill)} %", f"{math.degrees(target):.3f}", f"{math.degrees(lin):.3f}"]
         if not args.skip_vof:

@@ -141,8 +141,8 @@ def build_parser():
     e.add_argument("case")
     e.add_argument("--hs", type=number("hs"), help="significant wave height, m (jonswap, pm)")
     e.add_argument("--tp", type=number("duration"), help="peak period, s (jonswap, pm)")
-    e.add_argument("--peak-enhancement", "--gamma-jonswap", dest="peak_enhancement", type=number("hs"),
-                   help="JONSWAP peak enhancement factor gamma (default 3.3)")
+    e.add_argument("--peak-enhancement", dest="peak_enhancement", type=number("peak_enhancement"),
+                   help="JONSWAP peak enhancement factor gamma, 1 or more (default 3.3)")
     e.add_argument("--spectrum", default="jonswap",
                    help="jonswap (default), pm (Pierson-Moskowitz) or FILE.csv (omega_rad_s, S_m2s_per_rad; its own Hs "
                         "and Tp)")
@@ -153,9 +153,10 @@ def build_parser():
     e.add_argument("--seeds", type=number("count"), default=10, help="realisations (default 10)")
     e.add_argument("--duration", type=number("duration"), default=10800.0,
                    help="s simulated per realisation, and the duration of the most probable maxima (default 10800)")
-    e.add_argument("--root-seed", type=number("count"), default=1,
+    e.add_argument("--root-seed", type=number("seed"), default=1,
                    help="entropy of the SeedSequence the realisations' seeds are spawned from (default 1)")
-    e.add_argument("--roll-damping-ratio", "--gamma", dest="roll_damping_ratio", type=number("roll_damping_ratio"),
+    # no --gamma alias here: beside a JONSWAP sea it would read as the peak enhancement
+    e.add_argument("--roll-damping-ratio", dest="roll_damping_ratio", type=number("roll_damping_ratio"),
                    help="roll damping ratio, a fraction of critical (default: the case's)")
     e.add_argument("--tank-damping-ratio", "--tank-damping", dest="tank_damping_ratio", type=number("tank_damping_ratio"),
                    help="damping ratio of the linear sloshing modes")

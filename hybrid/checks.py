@@ -25,6 +25,8 @@ QUANTITIES = {
     "duration": (dict(positive=True), "s"),
     "water_depth": (dict(positive=True, inf=True), "m"),
     "count": (dict(positive=True, integer=True), ""),
+    "seed": (dict(nonneg=True, integer=True), ""),
+    "peak_enhancement": (dict(positive=True), "JONSWAP gamma, 1 for Pierson-Moskowitz"),
     "log_decrement": (dict(nonneg=True), ""),
 }
 

@@ -252,7 +252,8 @@ def cmd_sea(args):
     from .sea import impact_line, run_sea_state, sea_state_of, table_lines, write_impacts, write_statistics
     from .sea_plots import (plot_exceedance, plot_gumbel, plot_impacts, plot_mpm_vs_seeds, plot_return_level,
                             plot_spectra)
-    from .seastate import components_for
+    from .runs import SEA_RAMP_PEAK_PERIODS
+    from .seastate import components_for, transient_cut
     from .setup import plane_for_heading
     from .sweep import exact
 
@@ -261,10 +262,11 @@ def cmd_sea(args):
     args.domain = "sea"
     refuse_ignored(args, model)
     sea = sea_state_of(args)
-    if args.duration < 600:
-        raise InputError(f"--duration {args.duration:g}: a realisation needs at least 600 s (the start-up cut is "
-                         "100 s or more); give 10800 for 3 hours")
     setup = _setup(args, case)
+    cut, why = transient_cut(setup.free_modes(args.heading), SEA_RAMP_PEAK_PERIODS * sea.peak_period)
+    if cut > 0.5 * args.duration:
+        raise InputError(f"--duration {args.duration:g}: the start-up cut is {why}, more than half of it; give at "
+                         f"least {2 * cut:.0f} s (10800 for 3 hours)")
     tag = "_".join(["sea", sea.words(), setup.model] + ([] if setup.fill is None else [f"fill{exact(setup.fill, 0, 100)}"])
                    + [f"h{exact(args.heading)}", f"d{args.duration:g}", f"e{args.root_seed}"]
                    + ([f"g{args.roll_damping_ratio:g}"] if args.roll_damping_ratio is not None else [])
@@ -286,7 +288,10 @@ def cmd_sea(args):
         print(f"not excited by this sea (std below 1e-9 of their unit), left out: {', '.join(left)}")
     files = [write_statistics(out / "statistics.csv", rows)]
     main = "pitch_deg" if plane_for_heading(args.heading) == "longitudinal" else "roll_deg"
-    row = next(r for r in rows if r.quantity == main)
+    row = next((r for r in rows if r.quantity == main), None)
+    if row is None:
+        raise InputError(f"this sea does not excite {main} (std below 1e-9); statistics.csv has the rest: "
+                         f"{files[0]}")
     title = f"{case.name}: {sea.words()}, {setup.model} tanks" + ("" if setup.fill is None else f" {100 * setup.fill:g} %")
     files += [plot_spectra(out / "spectra.png", records, sea, spectra, main, title),
               plot_exceedance(out / "exceedance.png", records, row, args.duration, title),
@@ -297,11 +302,14 @@ def cmd_sea(args):
     if impacts:
         print("\n".join(impact_line(r) for r in impacts))
         files += [write_impacts(out / "impacts.csv", impacts), plot_impacts(out / "impacts.png", impacts, title)]
+    for r in results:
+        if r.implausible:
+            print(f"IMPLAUSIBLE realisation {r.spec['index']}: {r.implausible}", file=sys.stderr)
     cpu = sum(records.cpu_s)
     print(f"cost: {cpu:.0f} CPU-s for {args.seeds} realisations ({cpu / args.seeds:.1f} CPU-s, "
           f"{args.duration / (cpu / args.seeds):.0f} s simulated per CPU-s); this command's runs {wall:.0f} s wall")
     print("\n".join(str(f) for f in files))
-    return 0
+    return 3 if any(r.implausible for r in results) else 0
 
 
 def cmd_collide(args):

@@ -39,15 +39,16 @@ def design_wave(setup, sea, dof, target, heading_deg=90.0, band=None):
     return w, c, t0
 
 
-def run_design_wave(setup, sea, dof, target, *, heading_deg=90.0, plane="transverse", path=None):
+def run_design_wave(setup, sea, dof, target, *, heading_deg=90.0, path=None):
     """The design wave through the time domain: (t0, the run's history, its largest |x_dof| within
     one peak period of t0, the CPU s it took)."""
+    from .setup import plane_for_heading
     from .simulate import CoupledRun, RunRecorder, pressure_columns, probe_names
     from .waves import ComponentWave
 
     w, c, t0 = design_wave(setup, sea, dof, target, heading_deg)
     wave = ComponentWave(w, c, heading_deg, ramp_time=2 * sea.peak_period).bind(setup.ship.database)
-    tanks = setup.tanks(plane)
+    tanks = setup.tanks(plane_for_heading(heading_deg))
     rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks),
                       {"design_wave": sea.words(), "dof": dof, "target": target, **setup.inputs()},
                       **pressure_columns(tanks))
@@ -58,12 +59,3 @@ def run_design_wave(setup, sea, dof, target, *, heading_deg=90.0, plane="transve
     peak = float(np.max(np.abs(h["x"][near, dof])))
     rec.flush(complete=True, **run.timing_attrs())
     return t0, h, peak, run.cpu_time
-
-
-def linear_check(setup, sea, dof, target, heading_deg=90.0):
-    """The design wave's own linear response at t0 (frequency domain): target, to round-off."""
-    from .setup import linear_response
-
-    w, c, t0 = design_wave(setup, sea, dof, target, heading_deg)
-    r = linear_response(setup, w, heading_deg)[:, dof]
-    return float(np.real(np.sum(c * r * np.exp(1j * w * t0))))

@@ -24,12 +24,17 @@ time step, and the duration D (s) the extremes are over (a design duration: 3 h)
                    over D, loc + scale ln(D / L), L the sample's length (the Gumbel law is
                    max-stable: the maximum over k L is Gumbel with loc + scale ln k)
   max_mean/max_max of the per-sample maxima (over L, not D)
+The Weibull and GPD levels are the characteristic largest values (exceeded once on average in
+D), which the mode of the maximum approaches as D grows (for Rayleigh peaks the two agree to
+leading order: sigma sqrt(2 ln N)); the Gumbel route's is the fitted mode itself.
 Intervals (95 %): std, mean and the Rayleigh, Weibull and GPD routes by Student's t on the
-per-sample values (each route applied to each sample alone) about the pooled value; the Gumbel
-route by scipy.stats.bootstrap of the samples' maxima (percentile, 999 resamples). A route that
-cannot be fitted (too few cycles or clusters) gives NaN, and so does its interval.
-`seeds_for_5pct`: the samples that would bring the Gumbel route's interval to +-5 % of its MPM
-(the half width falls as 1/sqrt(n)), in seeds.
+per-sample values (each route applied to each sample alone, about its own mean) about the
+pooled value; a sample with too few clusters for its own GPD fit is left out of that interval
+only. The Gumbel route by scipy.stats.bootstrap of the samples' maxima (percentile, 999
+resamples; with 5-10 maxima a percentile bootstrap covers somewhat less than its nominal 95 %).
+A route that cannot be fitted (too few cycles or clusters) gives NaN, and so does its interval.
+`seeds_for_5pct`: the seeds that would bring the Gumbel route's interval to +-5 % of its MPM's
+excursion above the mean (the half width falls as 1/sqrt(n)).
 """
 from __future__ import annotations
 
@@ -55,6 +60,10 @@ def samples(records, min_samples=MIN_SAMPLES):
     """(list of 1-D arrays, seeds per sample): the records as they are when there are at least
     min_samples of them, else each cut into as many equal blocks as make min_samples."""
     records = [np.asarray(r, float) for r in records]
+    if not records or any(r.size < 2 * MIN_CYCLES for r in records):
+        raise ValueError(f"statistics need records of {2 * MIN_CYCLES} samples or more, one per seed")
+    if not all(np.all(np.isfinite(r)) for r in records):
+        raise ValueError("a record holds NaN or inf: its run diverged; leave it out")
     if len(records) >= min_samples:
         return records, 1.0
     k = math.ceil(min_samples / len(records))
@@ -177,28 +186,32 @@ def statistics(name, unit, records, dt, duration, min_samples=MIN_SAMPLES, spect
     mean = float(pooled.mean())
     var = np.array([p.var() for p in parts])
     std = float(math.sqrt(var.mean()))
-    ys = [p - mean for p in parts]
-    per_cycles = [cycles(y)[1] for y in ys]
+    means = np.array([p.mean() for p in parts])
+    per_cycles = [cycles(p - mean)[1] for p in parts]           # about the pooled mean: the pooled fits
+    own_cycles = [cycles(p - m)[1] for p, m in zip(parts, means)]   # about each one's own: its own estimate
     counts = np.array([c.size for c in per_cycles], float)
     lengths = np.array([p.size * dt for p in parts])
     total = float(lengths.sum())
     tz = total / counts.sum() if counts.sum() else math.nan
-    tz_i = lengths / np.maximum(counts, 1)
+    tz_i = lengths / np.maximum([c.size for c in own_cycles], 1)
     maxima_all = np.concatenate(per_cycles)
     # Rayleigh
-    ray = lambda s, t: mean + s * math.sqrt(2 * math.log(duration / t)) if t < duration else math.nan  # noqa: E731
-    mpm_r = ray(std, tz)
+    ray = lambda m, s, t: m + s * math.sqrt(2 * math.log(duration / t)) if t < duration else math.nan  # noqa: E731
+    mpm_r = ray(mean, std, tz)
     # Weibull of the cycle maxima
-    u = mean + THRESHOLD_STD * std
     mpm_w = mean + _weibull_mpm(maxima_all, duration / tz)
-    w_i = [mean + _weibull_mpm(c, duration / t) for c, t in zip(per_cycles, tz_i)]
+    w_i = [m + _weibull_mpm(c, duration / t) for m, c, t in zip(means, own_cycles, tz_i)]
     # GPD of declustered peaks over the threshold
-    tau = envelope_time(ys[int(np.argmax(lengths))], dt)
+    u = mean + THRESHOLD_STD * std
+    tau = envelope_time(parts[int(np.argmax(lengths))] - mean, dt)
     gap = max(3, math.ceil(2 * tau / tz)) if np.isfinite(tz) else 3
-    peaks_i = [clusters(c, u - mean, gap) + mean for c in per_cycles]
-    peaks_all = np.concatenate(peaks_i)
+    peaks_all = np.concatenate([clusters(c, u - mean, gap) + mean for c in per_cycles])
     mpm_g = _gpd_mpm(peaks_all, u, peaks_all.size / total, duration)
-    g_i = [_gpd_mpm(pk, u, pk.size / L, duration) for pk, L in zip(peaks_i, lengths)]
+    g_i = []
+    for p, m, c, L in zip(parts, means, own_cycles, lengths):
+        u_i = m + THRESHOLD_STD * math.sqrt(p.var())
+        pk = clusters(c, u_i - m, gap) + m
+        g_i.append(_gpd_mpm(pk, u_i, pk.size / L, duration))
     # Gumbel of the per-sample maxima
     maxima = np.array([p.max() for p in parts])
     L = float(lengths.mean())
@@ -213,14 +226,15 @@ def statistics(name, unit, records, dt, duration, min_samples=MIN_SAMPLES, spect
     else:
         gu_lo = gu_hi = math.nan
     half = 0.5 * (gu_hi - gu_lo)
-    seeds5 = (n * (half / (0.05 * abs(mpm_gu))) ** 2 * seeds_per) if np.isfinite(half) and mpm_gu else math.nan
+    excursion = abs(mpm_gu - mean)
+    seeds5 = (n * (half / (0.05 * excursion)) ** 2 * seeds_per) if np.isfinite(half) and excursion > 0 else math.nan
     std_lo, std_hi = _t_interval(var.mean(), var)
     return Statistics(
         name, unit, n, mean, *_t_interval(mean, [p.mean() for p in parts]),
         std, math.sqrt(max(std_lo, 0.0)) if np.isfinite(std_lo) else math.nan,
         math.sqrt(std_hi) if np.isfinite(std_hi) else math.nan,
         float(stats.skew(pooled)), float(stats.kurtosis(pooled, fisher=False)), tz, 2 * std,
-        mpm_r, *_t_interval(mpm_r, [ray(math.sqrt(v), t) for v, t in zip(var, tz_i)]),
+        mpm_r, *_t_interval(mpm_r, [ray(m, math.sqrt(v), t) for m, v, t in zip(means, var, tz_i)]),
         mpm_w, *_t_interval(mpm_w, w_i),
         mpm_g, *_t_interval(mpm_g, g_i), u, int(peaks_all.size),
         mpm_gu, gu_lo, gu_hi, float(maxima.mean()), float(maxima.max()), float(seeds5), spectral_std)

@@ -195,8 +195,33 @@ def run_sea(setup: Setup, sea, *, heading_deg=90.0, duration=10800.0, entropy=0,
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
     # BLAS on one thread: the wave force's matrix product then sums in one order, so a realisation
     # is the same to the bit in a pool worker and alone (and two threads gained 9 % for twice the CPU)
+    if progress is None and path is not None:
+        progress = simulated_time_file(path, dt)
     with threadpool_limits(1, user_api="blas"):
         h = run.run(duration, progress)
     cost = run.timing_attrs()
-    rec.flush(complete=True, cut_s=cut, cut_why=why, band_energy=kept, **cost)
-    return SeaResult(duration, run.wall_time, cut, why, (lo, hi), kept, n, h, cost)
+    bad = implausible(np.zeros(6), np.zeros(6), [float(np.max(np.abs(h["x"][:, i]))) for i in (3, 4)])
+    rec.flush(complete=True, cut_s=cut, cut_why=why, band_energy=kept, implausible=bad or "", **cost)
+    return SeaResult(duration, run.wall_time, cut, why, (lo, hi), kept, n, h, cost, implausible=bad)
+
+
+PROGRESS_EVERY = 500          # steps between two writes of a run's simulated time (hybrid.sea.SimulatedTime)
+
+
+def simulated_time_file(path, dt):
+    """A progress callback for CoupledRun.run that keeps PATH.progress holding the simulated seconds
+    so far (written whole every PROGRESS_EVERY steps, never while being read: the run's HDF5 file
+    is not touched by whoever watches)."""
+    import os
+    from pathlib import Path
+
+    side = Path(path).with_suffix(".progress")
+    steps = [0]
+
+    def progress(k):
+        steps[0] += k
+        if steps[0] % PROGRESS_EVERY == 0:
+            tmp = side.with_name(f".{side.name}.tmp")
+            tmp.write_text(f"{steps[0] * dt:.3f}")
+            os.replace(tmp, side)
+    return progress

@@ -54,9 +54,9 @@ def specs_for(sea, setup, *, seeds, duration, entropy, heading_deg=90.0, tank_da
 
 def read_records(run_dir, specs, results):
     """SeaRecords of finished realisations (their .h5 beside the JSON, hybrid.sweep)."""
-    from .impacts import impact_statistics
+    from .impacts import default_threshold, impact_statistics
 
-    series, units, impacts, eta = {}, {}, {}, []
+    series, units, impacts, eta, rows = {}, {}, {}, [], []
     cpu, wall = [], []
     dt = analysed = cut = None
     for spec, res in zip(specs, results):
@@ -77,14 +77,21 @@ def read_records(run_dir, specs, results):
                 series.setdefault(f"{name}_Pa", []).append(h["pressure"][keep, k])
                 units[f"{name}_Pa"] = "Pa"
             if pnames:
-                floors = np.asarray(h.attrs["pressure_impact_floor_Pa"], float)
-                for p in impact_statistics(t[keep], h["pressure_max"][keep], pnames, None,
-                                           h["pressure_wet"][keep], list(floors)):
-                    impacts.setdefault(p.name, []).append(p)
+                rows.append((pnames, t[keep], h["pressure_max"][keep], h["pressure_wet"][keep],
+                             np.asarray(h.attrs["pressure_impact_floor_Pa"], float)))
             eta.append(h["eta"][keep])
             analysed, cut = float(t[-1] - t[keep][0] + dt), res.cut
         cpu.append(res.cpu_time)
         wall.append(res.wall_time)
+    if rows:
+        # one threshold per probe for every seed (hybrid.impacts.default_threshold of all their rows),
+        # so that the seeds' impacts are peaks over the same level and can be fitted together
+        names, floors = rows[0][0], rows[0][4]
+        peaks = np.concatenate([r[2] for r in rows])
+        thresholds = [default_threshold(peaks[:, k], floors[k]) for k in range(len(names))]
+        for names, tk, pk, wk, _ in rows:
+            for p in impact_statistics(tk, pk, names, thresholds, wk):
+                impacts.setdefault(p.name, []).append(p)
     return SeaRecords(series, units, dt, analysed, cut, results[0].cut_why, cpu, wall, impacts, eta)
 
 
@@ -127,17 +134,17 @@ def free_motions(ship):
     return [f"{d}_{UNITS[d]}" for i, d in enumerate(DOFS) if not ship.stiffness[i, i] > 0]
 
 
-def impact_rows(records, duration):
+def impact_rows(records, duration, grid_notes=None):
     """Per pressure probe: impacts per hour (with its Poisson 95 % interval), and a GPD fit of the
     impact peaks over the probe's threshold with the most probable maximum over `duration`
     (scipy.stats.bootstrap over the impacts, 95 %) when there are 10 impacts or more."""
     from scipy import stats
 
-    rows = []
+    rows, grid_notes = [], grid_notes or {}
     hours = records.analysed_s * len(records.cpu_s) / 3600.0
     for name, per_seed in records.impacts.items():
         peaks = np.array([i.peak_Pa for p in per_seed for i in p.impacts])
-        thr = float(np.mean([p.threshold_Pa for p in per_seed]))
+        thr = per_seed[0].threshold_Pa                  # the same for every seed (read_records)
         n = peaks.size
         lo, hi = (stats.chi2.ppf(0.025, 2 * n) / 2 if n else 0.0), stats.chi2.ppf(0.975, 2 * n + 2) / 2
         mpm = mlo = mhi = math.nan
@@ -145,28 +152,51 @@ def impact_rows(records, duration):
             rate = n / (hours * 3600.0)
 
             def level(p):
+                if rate * duration <= 1.0:               # fewer than one impact expected in the duration
+                    return math.nan
                 c, _, scale = stats.genpareto.fit(p - thr, floc=0.0)
-                return thr + stats.genpareto.ppf(max(1.0 - 1.0 / (rate * duration), 0.0), c, 0.0, scale)
+                return thr + stats.genpareto.ppf(1.0 - 1.0 / (rate * duration), c, 0.0, scale)
             mpm = float(level(peaks))
             ci = stats.bootstrap((peaks,), level, vectorized=False, n_resamples=IMPACT_RESAMPLES, method="percentile",
                                  random_state=np.random.default_rng(0)).confidence_interval
             mlo, mhi = float(ci.low), float(ci.high)
         rows.append({"probe": name, "threshold_Pa": thr, "impacts": n, "per_hour": n / hours, "per_hour_lo": lo / hours,
                      "per_hour_hi": hi / hours, "largest_Pa": float(peaks.max()) if n else math.nan,
-                     "mpm_gpd_Pa": mpm, "mpm_gpd_lo_Pa": mlo, "mpm_gpd_hi_Pa": mhi, "grid": GRID_NOTES.get(name, "not studied")})
+                     "mpm_gpd_Pa": mpm, "mpm_gpd_lo_Pa": mlo, "mpm_gpd_hi_Pa": mhi,
+                     "grid": grid_notes.get(name, "not in a grid study")})
     return rows
 
 
-# What the regular-wave grid study of the wall pressures (docs/pressure.md, benchmarks/wall_pressure_grid.py,
-# 18 % beam seas) says of each probe on 96 x 68: the aft tank's converge, the fore tank's bores do not
-GRID_NOTES = {"aft_p1": "converges (0.2 % from the finest grid)", "aft_p2": "converges (0.3 %)",
-              "aft_p3": "within its three grids' range", "aft_p4": "within its three grids' range",
-              "fore_p1": "grid-sensitive: does not converge (crest 7 % below the finest grid)",
-              "fore_p3": "grid-sensitive: does not converge (crest 13 % below the finest grid)"}
+# What the regular-wave grid study of the FPSO's wall pressures says of each probe's mean crest on
+# 96 x 68 cells at 18 % in 1 m beam waves at 0.58 rad/s (docs/pressure.md, printed by
+# benchmarks/wall_pressure_grid.py, judged by hybrid.grid_convergence): a sea state is another
+# loading, so these say where a probe's peaks are known to depend on the grid, not how much here
+GRID_STUDY = {"case": "fpso", "cells": [96, 68], "fill": 0.18,
+              "notes": {"aft_p1": "converges in the regular-wave study (monotone, 0.0 % from the finest grid)",
+                        "aft_p2": "not determined in the regular-wave study (order out of range)",
+                        "aft_p3": "within its three grids' range in the regular-wave study",
+                        "aft_p4": "within its three grids' range in the regular-wave study",
+                        "fore_p1": "grid-sensitive: its crest rises with the grid (7.2 % below the finest)",
+                        "fore_p3": "grid-sensitive: its crest rises with the grid (12.8 % below the finest)"}}
+
+
+def grid_notes_for(setup):
+    """GRID_STUDY's notes when the run is the study's case, grid and filling; else none."""
+    g = GRID_STUDY
+    same = (setup.case.name == g["case"] and list(setup.inputs().get("vof_cells", [])) == g["cells"]
+            and setup.fill is not None and abs(setup.fill - g["fill"]) < 1e-9)
+    return g["notes"] if same else {}
 
 
 def _fmt(v, spec=".4g"):
     return "nan" if v is None or (isinstance(v, float) and not math.isfinite(v)) else format(v, spec)
+
+
+def interval_text(v, lo, hi, spec=".4g"):
+    """'v [lo, hi]', or 'v' when the interval is not known, or 'nan'."""
+    if not math.isfinite(v):
+        return "nan"
+    return f"{v:{spec}} [{lo:{spec}}, {hi:{spec}}]" if math.isfinite(lo) and math.isfinite(hi) else f"{v:{spec}}"
 
 
 def table_lines(rows, n_seeds, duration, motions_only=False):
@@ -177,7 +207,7 @@ def table_lines(rows, n_seeds, duration, motions_only=False):
     for s in rows:
         if motions_only and s.unit == "Pa":
             continue
-        iv = lambda a, lo, hi: f"{_fmt(a)} [{_fmt(lo)}, {_fmt(hi)}]"  # noqa: E731
+        iv = interval_text
         out.append(("* " if s.note else "  ") + f"{s.quantity:<16s} {iv(s.std, s.std_lo, s.std_hi):>24s} {_fmt(s.spectral_std):>9s} "
                    f"{_fmt(s.tz_s, '.3g'):>6s} {iv(s.mpm_rayleigh, s.mpm_rayleigh_lo, s.mpm_rayleigh_hi):>24s} "
                    f"{iv(s.mpm_weibull, s.mpm_weibull_lo, s.mpm_weibull_hi):>24s} "
@@ -199,24 +229,24 @@ class SimulatedTime:
     """A progress bar of simulated seconds over all realisations, read from the run files as the
     workers write them (every few seconds; a file being written is skipped until the next look)."""
 
-    def __init__(self, run_dir, specs, total, disable=False, every_s=5.0):
+    def __init__(self, run_dir, specs, total, disable=False, every_s=5.0, stems=None):
         from tqdm import tqdm
 
-        self.paths = [Path(run_dir) for _ in specs]
-        self.keys = [s.key for s in specs]
+        self.keys = stems or [s.key for s in specs]        # the runs' file stems (key_provenance)
         self.run_dir = Path(run_dir)
         self.bar = tqdm(total=round(total), desc=f"{len(specs)} realisations, simulated", unit="s", disable=disable)
         self.every_s, self._stop, self._seen = every_s, threading.Event(), {}
+        self._full = total / max(len(self.keys), 1)
         self._thread = None if disable else threading.Thread(target=self._watch, daemon=True)
 
     def _look(self):
         for key in self.keys:
-            for p in self.run_dir.glob(f"{key}_*.h5"):
-                try:
-                    with h5py.File(p, "r", locking=False) as h:      # never holds up the writer
-                        self._seen[key] = float(h["t"][-1]) if h["t"].shape[0] else 0.0
-                except (OSError, KeyError, IndexError):
-                    pass
+            try:                # the run's own note of its simulated time (hybrid.runs.simulated_time_file)
+                self._seen[key] = float((self.run_dir / f"{key}.progress").read_text())
+            except (OSError, ValueError):
+                pass
+            if (self.run_dir / f"{key}.json").exists():
+                self._seen[key] = self._full
         done = sum(self._seen.values())
         self.bar.update(max(round(done) - self.bar.n, 0))
 
@@ -238,22 +268,28 @@ class SimulatedTime:
 
 
 def run_sea_state(case_path, setup, sea, out, *, seeds=10, duration=10800.0, entropy=1, heading_deg=90.0,
-                  tank_damping_ratio=None, roll_damping_ratio=None, jobs=1, scheduler=None, progress=True):
+                  tank_damping_ratio=None, roll_damping_ratio=None, jobs=1, scheduler=None, progress=True,
+                  mpm_duration=None):
     """Every realisation (finished ones read back), then (records, [Statistics], the quantities left
     out as not excited, impact rows, spectral (omega, S_response), the specs, their results, wall s
-    of the command's runs)."""
+    of the command's runs). mpm_duration: s the extremes are over (default: each realisation's)."""
+    mpm_duration = mpm_duration or duration
     specs = specs_for(sea, setup, seeds=seeds, duration=duration, entropy=entropy, heading_deg=heading_deg,
                       tank_damping_ratio=tank_damping_ratio, roll_damping_ratio=roll_damping_ratio)
+    from .provenance import for_run
+
     run_dir = Path(out).resolve() / "runs"
     t0 = time.perf_counter()
-    with SimulatedTime(run_dir, specs, seeds * duration, disable=not progress):
+    stems = [f"{s.key}_{for_run(str(Path(case_path).resolve()), s).key}" for s in specs]
+    with SimulatedTime(run_dir, specs, seeds * duration, disable=not progress, stems=stems):
         results = run_sweep(case_path, specs, out, jobs=jobs, scheduler=scheduler, progress=False,
                             desc="realisations")
     wall = time.perf_counter() - t0
     records = read_records(run_dir, specs, results)
     stds, spectra = spectral_stds(setup, sea, heading_deg, results[0].band)
-    rows, left = table(records, duration, stds, free_motions(setup.ship))
-    return records, rows, left, impact_rows(records, duration), spectra, specs, results, wall
+    rows, left = table(records, mpm_duration, stds, free_motions(setup.ship))
+    return (records, rows, left, impact_rows(records, mpm_duration, grid_notes_for(setup)), spectra, specs, results,
+            wall)
 
 
 def sea_state_of(args):
@@ -268,6 +304,9 @@ def sea_state_of(args):
                 raise InputError(f"{flag} is needed for --spectrum {args.spectrum}; give it (e.g. --hs 4 --tp 12)")
         if args.spectrum == "pm" and args.peak_enhancement is not None:
             raise InputError("--peak-enhancement shapes a JONSWAP spectrum; Pierson-Moskowitz has none: leave it out")
+        if args.peak_enhancement is not None and args.peak_enhancement < 1:
+            raise InputError(f"--peak-enhancement {args.peak_enhancement:g}: JONSWAP's gamma is 1 (Pierson-Moskowitz) "
+                             "or more; give 1-7 (3.3 the mean JONSWAP)")
         return SeaState(args.hs, args.tp, 3.3 if args.peak_enhancement is None else args.peak_enhancement,
                         args.spectrum)
     if not args.spectrum.lower().endswith(".csv"):

@@ -9,12 +9,23 @@ import math
 import numpy as np
 from scipy import signal, stats
 
-from .extremes import cycles, statistics
+from .extremes import cycles, samples, statistics
 from .plots import plt
 
 RETURN_HOURS = (0.5, 1.0, 2.0, 3.0, 5.0, 10.0)
 ROUTES = (("rayleigh", "Rayleigh (std, tz)"), ("weibull", "Weibull (cycle maxima)"),
           ("gpd", "GPD (declustered peaks)"), ("gumbel", "Gumbel (seeds' maxima)"))
+
+
+def finish(fig, path, axes=(), legend=8, grid="major"):
+    """Grid and legend on each of axes, then the figure written to path and closed: path."""
+    for ax in axes:
+        ax.grid(alpha=0.3, which=grid)
+        ax.legend(fontsize=legend)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
 
 
 def _welch(x, dt):
@@ -37,14 +48,8 @@ def plot_spectra(path, records, sea, spectra, quantity, title=""):
     b.plot(w_fd, s_fd[:, k], "k--", label="|RAO|^2 S, frequency domain (linear tanks)")
     b.set(xlim=(0, w_fd[-1]), xlabel="omega (rad/s)", ylabel=f"S ({records.units[quantity]}^2 s/rad)",
           title=quantity)
-    for ax in (a, b):
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
     fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return finish(fig, path, (a, b))
 
 
 def plot_exceedance(path, records, row, duration, title=""):
@@ -67,32 +72,24 @@ def plot_exceedance(path, records, row, duration, title=""):
             ax.errorbar([v], [math.sqrt(2 * math.log(n_cycles)) - 0.12 * k], xerr=[[v - lo], [hi - v]] if math.isfinite(lo)
                         else None, fmt="o", ms=4, color=f"C{k + 2}", capsize=3, label=f"MPM {name}")
     ax.set(xlabel=f"{row.quantity} ({row.unit})", ylabel="sqrt(-2 ln P(exceedance))", title=title or row.quantity)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return finish(fig, path, [ax], legend=7)
 
 
 def plot_gumbel(path, records, row, title=""):
-    m = np.sort([x.max() for x in records.series[row.quantity]])
+    parts, _ = samples(records.series[row.quantity])           # the maxima the row's Gumbel route fitted
+    m = np.sort([x.max() for x in parts])
     f = np.arange(1, m.size + 1) / (m.size + 1)
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    ax.plot(m, -np.log(-np.log(f)), "o", label=f"the seeds' maxima ({m.size})")
+    ax.plot(m, -np.log(-np.log(f)), "o", label=f"the samples' maxima ({m.size})")
     if np.ptp(m) > 0:
         loc, scale = stats.gumbel_r.fit(m)
         g = np.linspace(m.min() - scale, m.max() + scale, 50)
         ax.plot(g, (g - loc) / scale, "k-", lw=1, label=f"Gumbel fit (loc {loc:.3g}, scale {scale:.3g})")
     ax.axvline(row.mpm_gumbel, color="C3", ls="--", lw=1, label=f"MPM over the duration {row.mpm_gumbel:.4g}")
-    ax.set(xlabel=f"maximum of {row.quantity} ({row.unit}) over {records.analysed_s:.0f} s", ylabel="-ln(-ln F)",
+    ax.set(xlabel=f"maximum of {row.quantity} ({row.unit}) over {records.analysed_s * len(records.cpu_s) / m.size:.0f} s",
+           ylabel="-ln(-ln F)",
            title=title or row.quantity)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return finish(fig, path, [ax])
 
 
 def plot_mpm_vs_seeds(path, records, quantity, duration, title=""):
@@ -106,12 +103,7 @@ def plot_mpm_vs_seeds(path, records, quantity, duration, title=""):
         ax.errorbar(x, v[:, 0], yerr=[v[:, 0] - v[:, 1], v[:, 2] - v[:, 0]], fmt="o-", ms=3, capsize=2, label=name)
     ax.set(xlabel="seeds (with fewer than 5, each cut into blocks)", ylabel=f"MPM of {quantity} ({records.units[quantity]})",
            title=title or f"MPM over {duration / 3600:.3g} h against the seeds")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return finish(fig, path, [ax])
 
 
 def plot_return_level(path, records, quantity, title=""):
@@ -125,12 +117,7 @@ def plot_return_level(path, records, quantity, title=""):
     ax.set_xscale("log")
     ax.set(xlabel="duration (h)", ylabel=f"MPM of {quantity} ({records.units[quantity]})",
            title=title or "return level against the duration (95 % bands)")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return finish(fig, path, [ax], grid="both")
 
 
 def plot_impacts(path, rows, title=""):
@@ -141,7 +128,4 @@ def plot_impacts(path, rows, title=""):
     ax.set(ylabel="impacts per hour (95 %, Poisson)", title=title or "impact rate per probe")
     ax.tick_params(axis="x", rotation=45)
     ax.grid(alpha=0.3, axis="y")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return finish(fig, path)

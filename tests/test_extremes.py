@@ -1,6 +1,7 @@
-"""The statistics of hybrid.extremes on synthetic Gaussian records of known spectrum: each route to
-the most probable maximum brackets the exact Rayleigh answer, sigma sqrt(2 ln(D / tz)), within
-its stated 95 % interval at about the nominal rate; the declustering and the sampling rules."""
+"""The statistics of hybrid.extremes on synthetic Gaussian records of known spectrum: the peak
+routes to the most probable maximum bracket the exact Rayleigh answer, sigma sqrt(2 ln(D / tz)),
+and the Gumbel route the true mode of the maximum (by Monte Carlo), within their stated 95 %
+intervals at about the nominal rate; the declustering and the sampling rules."""
 import math
 
 import numpy as np
@@ -40,13 +41,50 @@ def narrow_band():
     return trials(0.05, 20)
 
 
+@pytest.fixture(scope="module")
+def true_mode():
+    """The mode of the 3-hour maximum of the same process by Monte Carlo: the Gumbel law fitted to
+    the maxima of 1,500 records (its loc; +-0.3 %). A narrow band's peaks come in groups, so fewer
+    are independent than sigma sqrt(2 ln(D / tz)) assumes and the true mode lies below it."""
+    from scipy import stats
+
+    rng = np.random.default_rng(7)
+    maxima = [gaussian_record(rng, 0.05)[0].max() for _ in range(1500)]
+    return float(stats.gumbel_r.fit(maxima)[0])
+
+
+def test_a_narrow_band_s_true_mode_lies_below_the_rayleigh_answer(narrow_band, true_mode):
+    exact = narrow_band[0][1]
+    # the Rayleigh formula puts the 3-hour MPM 1.5-4 % above the true mode
+    assert 0.015 < exact / true_mode - 1 < 0.04, (true_mode, exact)
+
+
 @pytest.mark.parametrize("route", ["rayleigh", "weibull", "gpd", "gumbel"])
-def test_each_route_covers_the_exact_rayleigh_answer_at_about_its_nominal_rate(narrow_band, route):
-    covered = [getattr(s, f"mpm_{route}_lo") <= exact <= getattr(s, f"mpm_{route}_hi") for s, exact in narrow_band]
+def test_each_route_covers_its_answer_at_about_its_nominal_rate(narrow_band, true_mode, route):
+    """The Rayleigh, Weibull and GPD routes model the peaks, and bracket the exact Rayleigh answer;
+    the Gumbel route models the maximum itself, and brackets the true mode."""
+    answer = lambda exact: true_mode if route == "gumbel" else exact  # noqa: E731
+    covered = [getattr(s, f"mpm_{route}_lo") <= answer(exact) <= getattr(s, f"mpm_{route}_hi")
+               for s, exact in narrow_band]
     # nominal 95 %: 19 of 20; 15 or fewer has a probability of 1.6 % if the intervals are right
     assert sum(covered) >= 16, (route, sum(covered))
     mean = np.mean([getattr(s, f"mpm_{route}") for s, _ in narrow_band])
-    assert abs(mean / narrow_band[0][1] - 1) < 0.03, (route, mean, narrow_band[0][1])
+    assert abs(mean / answer(narrow_band[0][1]) - 1) < 0.03, (route, mean)
+
+
+def test_records_of_a_quarter_of_the_duration_carry_the_extremes_to_it(true_mode):
+    """10 records of D / 4: the Gumbel route's max-stability shift (loc + scale ln 4) and the other
+    routes' rates carry the extremes to D; each brackets its answer in 8 of 10 trials or more."""
+    hits = {k: 0 for k in ("rayleigh", "weibull", "gpd", "gumbel")}
+    for k in range(10):
+        rng = np.random.default_rng(500 + k)
+        recs, tzs = zip(*(gaussian_record(rng, 0.05, duration=D / 4) for _ in range(10)))
+        s = statistics("x", "m", recs, DT, D)
+        exact = math.sqrt(2 * math.log(D / tzs[0]))
+        for route in hits:
+            answer = true_mode if route == "gumbel" else exact
+            hits[route] += getattr(s, f"mpm_{route}_lo") <= answer <= getattr(s, f"mpm_{route}_hi")
+    assert min(hits.values()) >= 8, hits
 
 
 def test_the_std_and_tz_intervals_cover_the_spectrum_s(narrow_band):

@@ -90,6 +90,34 @@ def test_a_spectrum_file_carries_its_own_height_and_the_record_does_not_repeat(t
     assert 2 * math.pi / ((hi - lo) / n) >= 10800.0 and kept > 0.99
 
 
+def test_the_fpso_s_3_hour_sea_needs_2584_components_over_0_297_to_1_8_rad_s():
+    """The figures docs/cli.md quotes: Tp 12 s, the band where S exceeds 1e-4 of its peak inside the
+    FPSO database's 0.05-1.8 rad/s, the bins no wider than 2 pi / 10800 s."""
+    lo, hi, kept = SeaState(2.0, 12.0).band([0.05, 1.8])
+    assert (round(lo, 3), hi) == (0.297, 1.8) and components_for(10800.0, (lo, hi)) == 2584
+    assert round(100 * kept, 2) == 99.43
+
+
+def test_the_design_wave_gives_its_target_through_the_linear_time_domain():
+    """The MLER wave is built from the frequency domain's RAO to give a roll of `target` at t0; the
+    Cummins time domain with linear tanks, an independent model of the same ship, must give it back
+    (to the TD-FD agreement of a transient group, here 2 %) at t0 and within a tenth of a period."""
+    from hybrid.case import load_case
+    from hybrid.design_wave import run_design_wave
+    from hybrid.setup import Setup
+
+    setup = Setup.build(load_case(CASE), fill=0.37, model="linear", progress=False)
+    sea = SeaState(4.0, 12.0)
+    target = math.radians(3.0)
+    t0, h, peak, _ = run_design_wave(setup, sea, 3, target)
+    assert peak == pytest.approx(target, rel=0.02)
+    k = int(np.argmax(np.abs(h["x"][:, 3]) * (np.abs(h["t"] - t0) <= 12.0)))
+    assert abs(h["t"][k] - t0) <= 0.1 * 12.0
+    # away from t0 the group is small: a focused wave, not a steady sea
+    early = np.abs(h["t"] - 0.5 * t0) <= 12.0
+    assert np.max(np.abs(h["x"][early, 3])) < 0.5 * target
+
+
 @pytest.mark.parametrize("flags, named", [
     (["--hs", "2"], "--tp"),
     (["--hs", "2", "--tp", "12", "--spectrum", "pm", "--peak-enhancement", "2"], "--peak-enhancement"),
@@ -98,6 +126,8 @@ def test_a_spectrum_file_carries_its_own_height_and_the_record_does_not_repeat(t
     (["--hs", "2", "--tp", "12", "--tank", "vof", "--tank-damping-ratio", "0.05"], "--tank-damping-ratio"),
     (["--hs", "-2", "--tp", "12"], "--hs"),
     (["--hs", "2", "--tp", "200"], "peak"),
+    (["--hs", "2", "--tp", "12", "--peak-enhancement", "0.5"], "--peak-enhancement"),
+    (["--hs", "2", "--tp", "12", "--gamma", "3.3"], "--gamma"),
 ])
 def test_bad_input_is_one_line(flags, named, capsys, tmp_path):
     code = main(["sea", CASE, "--out", str(tmp_path), "--quiet"] + flags)
