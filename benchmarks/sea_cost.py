@@ -26,7 +26,7 @@ def main(argv=None):
     a = p.parse_args(argv)
     print("\n".join(header("python benchmarks/sea_cost.py " + " ".join(argv if argv is not None else sys.argv[1:]),
                            commit(), "printed by: benchmarks/sea_cost.py",
-                           "each sweep's CPU as its run files recorded it (the runs' own commit: their input_ attributes)")))
+                           "each sweep's CPU as its run files recorded it when they ran")))
     for folder in sorted(d for d in a.results.iterdir() if (d / "runs").is_dir()):
         runs = []
         for path in sorted((folder / "runs").glob("*.h5")):
@@ -34,7 +34,8 @@ def main(argv=None):
                 if not f.attrs.get("complete", False):
                     continue
                 runs.append((float(f.attrs["cpu_time_s"]), float(f["t"][-1]), int(f.attrs.get("vof_substeps", 0)),
-                             str(f.attrs["input_tank_model"]), list(f.attrs.get("input_vof_cells", []))))
+                             str(f.attrs["input_tank_model"]), list(f.attrs.get("input_vof_cells", [])),
+                             float(f.attrs["input_fill"])))
         if not runs:
             continue
         cpu = sum(r[0] for r in runs)
@@ -42,7 +43,9 @@ def main(argv=None):
         per_3h = cpu / sim * 10800.0
         sub = sum(r[2] for r in runs)
         grid = f", {runs[0][4][0]} x {runs[0][4][1]} cells" if runs[0][4] else ""
-        line = (f"{folder.name}: {len(runs)} realisations ({runs[0][3]} tanks{grid}), {sim:.0f} s simulated in "
+        line = (f"{folder.name}: {len(runs)} realisations of {sim / len(runs):.0f} s ({runs[0][3]} tanks{grid} at "
+                f"{100 * runs[0][5]:.0f} %), "
+                f"{sim:.0f} s simulated in "
                 f"{cpu:.0f} CPU-s: {cpu / len(runs):.0f} CPU-s each, {sim / cpu:.1f} s simulated per CPU-s; "
                 f"10 x 3 h would take {10 * per_3h:.0f} CPU-s, {10 * per_3h / 2 / 60:.1f} min on 2 cores")
         if sub:

@@ -137,10 +137,11 @@ def main(argv=None):
     md += stats_table([("linear 37 %", ex)], ["roll_deg", "heave_m", "aft_eta_port_m", "fore_eta_port_m"])
     r = ex["rows"]["roll_deg"]
     eta = np.array([e.std() for e in ex["records"].eta])
+    band_std = sea2.significant_height / 4 * math.sqrt(sea2.band(setup("linear", 0.37).ship.database.omega)[2])
     md += ["", f"Cost: {ex['cpu']:.0f} CPU-s for the {args.seeds} realisations ({ex['cpu'] / args.seeds:.1f} CPU-s each). "
            f"The time domain's roll std is {100 * (r.std / r.spectral_std - 1):+.2f} % from the frequency domain's "
            f"sqrt(int |RAO|^2 S dw); the realised wave elevation's std over these {args.seeds} seeds is "
-           f"{100 * (eta.mean() / (sea2.significant_height / 4) - 1):+.2f} % from Hs / 4 (seed to seed "
+           f"{100 * (eta.mean() / band_std - 1):+.2f} % from the band's sqrt(m0) (seed to seed "
            f"{100 * eta.std(ddof=1) / eta.mean():.2f} %): what the time domain's std carries above the spectral "
            "one is mostly the realised sea's own, not the response's.", ""]
     png = plot_exceedance(FIG / "hs2_linear37_exceedance.png", ex["records"], r, MPM_DURATION,
@@ -161,7 +162,12 @@ def main(argv=None):
            f"Frozen and linear tanks: {args.seeds} seeds of {args.duration:.0f} s each; VOF sections: {args.vof_seeds} seeds of "
            f"{args.vof_duration:.0f} s (fewer than 5 seeds: each record is cut into blocks for the intervals, "
            "which then hold within-record scatter only). The spectral std is the frequency domain's with linear "
-           "tanks in place of the VOF sections.", ""]
+           "tanks in place of the VOF sections. The case counts the frozen liquid as one mass, the same at every "
+           "filling (cases/fpso.toml [mass]), so the frozen rows are one run repeated. A VOF section's wall "
+           "elevation is where the free surface meets the wall: in steep sloshing it follows the run-up of bores "
+           "and jets, far from Gaussian, and the routes that model Gaussian peaks (Rayleigh) or extrapolate a "
+           "fitted body (Weibull) then disagree with the seeds' own maxima: trust the largest of the seeds and "
+           "the Gumbel route there, not the others.", ""]
     rows = []
     for fill in FILLS:
         rows += [(f"{label} {round(100 * fill)} %", runs[fill, model]) for model, label in MODELS
@@ -224,7 +230,8 @@ def main(argv=None):
            "tanks' row above), `hybrid.design_wave`: run through linear tanks it must give that MPM back; "
            "through VOF sections it shows what their nonlinearity does to that extreme.", "",
            "| filling | target (linear MPM, deg) | linear tanks, TD | VOF 96 x 68, TD | VOF 3-h MPM (Rayleigh) | "
-           "design wave's CPU-s (VOF) |", "|---|---|---|---|---|---|"]
+           "design wave / VOF MPM | design wave's CPU-s (VOF) |", "|---|---|---|---|---|---|---|"]
+    verdicts = []
     for fill in FILLS:
         target = math.radians(runs[fill, "linear"]["rows"]["roll_deg"].mpm_rayleigh)
         _, _, lin, _ = run_design_wave(setup("linear", fill), sea4, 3, target)
@@ -232,12 +239,21 @@ def main(argv=None):
         if not args.skip_vof:
             _, _, vpk, vcpu = run_design_wave(setup("vof", fill), sea4, 3, target)
             vr = runs.get((fill, "vof"))
-            cells += [f"{math.degrees(vpk):.3f}",
-                      fmt_iv(vr["rows"]["roll_deg"].mpm_rayleigh, vr["rows"]["roll_deg"].mpm_rayleigh_lo,
-                             vr["rows"]["roll_deg"].mpm_rayleigh_hi) if vr else "-", f"{vcpu:.0f}"]
+            rr = vr["rows"]["roll_deg"] if vr else None
+            ratio = math.degrees(vpk) / rr.mpm_rayleigh if rr else math.nan
+            inside = rr is not None and rr.mpm_rayleigh_lo <= math.degrees(vpk) <= rr.mpm_rayleigh_hi
+            cells += [f"{math.degrees(vpk):.3f}", fmt_iv(rr.mpm_rayleigh, rr.mpm_rayleigh_lo, rr.mpm_rayleigh_hi)
+                      if rr else "-", f"{ratio:.2f}", f"{vcpu:.0f}"]
+            verdicts.append(f"- {round(100 * fill)} %: the design wave through the VOF sections gives a roll "
+                            f"{abs(100 * (ratio - 1)):.0f} % {'below' if ratio < 1 else 'above'} their 3-hour MPM, "
+                            + ("inside its interval: the cheap route agrees" if inside else
+                               "outside its interval: the cheap route does not stand in for the seeds here"))
         else:
-            cells += ["-", "-", "-"]
+            cells += ["-", "-", "-", "-"]
         md.append("| " + " | ".join(cells) + " |")
+    md += [""] + verdicts + ["", "The design wave is made from the linear RAO and lasts a few periods: where the "
+                             "VOF sections' response depends on a long build-up of sloshing, or departs from the "
+                             "linear tanks' phase and amplitude, it is not the wave that makes their extreme."]
     page = RESULTS / "seastates_smoke.md" if args.smoke else DOCS / "seastates.md"
     page.write_text("\n".join(md) + "\n")
     print("\n".join(md))
