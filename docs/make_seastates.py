@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import shutil
 import sys
 import time
 from pathlib import Path
@@ -167,7 +166,10 @@ def main(argv=None):
            "elevation is where the free surface meets the wall: in steep sloshing it follows the run-up of bores "
            "and jets, far from Gaussian, and the routes that model Gaussian peaks (Rayleigh) or extrapolate a "
            "fitted body (Weibull) then disagree with the seeds' own maxima: trust the largest of the seeds and "
-           "the Gumbel route there, not the others.", ""]
+           "the Gumbel route there, not the others. The VOF grid is the case's 96 x 68: the regular-wave grid "
+           "study puts its roll within a few per cent of the peak of the grid-converged estimate at most "
+           "points (docs/validation.md); no grid study was run in irregular seas, so the VOF rows carry that "
+           "grid's error on top of their intervals.", ""]
     rows = []
     for fill in FILLS:
         rows += [(f"{label} {round(100 * fill)} %", runs[fill, model]) for model, label in MODELS
@@ -186,7 +188,9 @@ def main(argv=None):
                   f"{100 * (b.std / a.std - 1):+.1f} %; MPM (Rayleigh) {b.mpm_rayleigh:.3f} against "
                   f"{a.mpm_rayleigh:.3f}, {100 * (b.mpm_rayleigh / a.mpm_rayleigh - 1):+.1f} %: "
                   + ("within the seeds' scatter (the intervals overlap)" if overlap else
-                     "beyond the seeds' scatter (the intervals do not overlap)") + ".")
+                     "beyond the seeds' scatter (the intervals do not overlap)")
+                  + (f"; the VOF interval is from blocks of {args.vof_seeds} seeds and too narrow"
+                     if args.vof_seeds < 5 else "") + ".")
     md += ["", "Cost per realisation (CPU-s; simulated seconds per CPU-second):", ""]
     for (fill, model), run in runs.items():
         per = run["cpu"] / run["seeds"]

@@ -12,8 +12,6 @@ nonlinearity moves the extreme that linear theory expects (Dietz 2004, Quon et a
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 COMPONENTS = 800              # over the sea's band: the group repeats after 2 pi / dw >> the run
