@@ -252,8 +252,7 @@ def cmd_sea(args):
     from .sea import impact_line, run_sea_state, sea_state_of, table_lines, write_impacts, write_statistics
     from .sea_plots import (plot_exceedance, plot_gumbel, plot_impacts, plot_mpm_vs_seeds, plot_return_level,
                             plot_spectra)
-    from .runs import SEA_RAMP_PEAK_PERIODS
-    from .seastate import components_for, transient_cut
+    from .seastate import components_for, start_up
     from .setup import plane_for_heading
     from .sweep import exact
 
@@ -263,10 +262,7 @@ def cmd_sea(args):
     refuse_ignored(args, model)
     sea = sea_state_of(args)
     setup = _setup(args, case)
-    cut, why = transient_cut(setup.free_modes(args.heading), SEA_RAMP_PEAK_PERIODS * sea.peak_period)
-    if cut > 0.5 * args.duration:
-        raise InputError(f"--duration {args.duration:g}: the start-up cut is {why}, more than half of it; give at "
-                         f"least {2 * cut:.0f} s (10800 for 3 hours)")
+    start_up(sea, setup.free_modes(args.heading), args.duration)     # refused here, before any run
     tag = "_".join(["sea", sea.words(), setup.model] + ([] if setup.fill is None else [f"fill{exact(setup.fill, 0, 100)}"])
                    + [f"h{exact(args.heading)}", f"d{args.duration:g}", f"e{args.root_seed}"]
                    + ([f"g{args.roll_damping_ratio:g}"] if args.roll_damping_ratio is not None else [])

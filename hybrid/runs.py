@@ -158,36 +158,27 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_de
     return IrregularResult(w, rao, coh, see, duration, run.wall_time, h, cost, implausible=why)
 
 
-SEA_RAMP_PEAK_PERIODS = 2.0   # the sea's force ramped up over this many peak periods
-
-
 def run_sea(setup: Setup, sea, *, heading_deg=90.0, duration=10800.0, entropy=0, index=0, path=None, progress=None,
             plane="transverse", key=None):
     """One realisation of a sea state (hybrid.seastate.SeaState): seed SeedSequence(entropy,
     spawn_key=(index,)), its components in the band the sea carries, as many as keep the record
-    from repeating within `duration`, the force ramped up over SEA_RAMP_PEAK_PERIODS peak periods.
-    Returns a SeaResult whose cut_s is where the statistics start (seastate.transient_cut)."""
+    from repeating within `duration`, the force ramped up and the record's start cut as
+    seastate.start_up says. Returns a SeaResult whose cut_s is where the statistics start."""
     from threadpoolctl import threadpool_limits
 
     from .results import SeaResult
-    from .seastate import components_for, seed_of, transient_cut
+    from .seastate import components_for, seed_of, start_up
     from .waves import IrregularWave
 
     db = setup.ship.database
     lo, hi, kept = sea.band(db.omega)
     n = components_for(duration, (lo, hi))
-    ramp = SEA_RAMP_PEAK_PERIODS * sea.peak_period
+    ramp, cut, why = start_up(sea, setup.free_modes(heading_deg), duration)
     dt = setup.case.simulation.max_dt
     wave = IrregularWave(sea.significant_height, sea.peak_period, sea.peak_enhancement, heading_deg,
                          seed=seed_of(entropy, index), components=n, ramp_time=ramp, band=(lo, hi),
                          density=sea.density).bind(db)
     tanks = setup.tanks(plane)
-    cut, why = transient_cut(setup.free_modes(heading_deg), ramp)
-    if cut >= 0.5 * duration:
-        from .checks import InputError
-
-        raise InputError(f"--duration {duration:g}: the start-up cut is {why}, more than half the run; give a "
-                         f"duration of at least {2 * cut:.0f} s")
     inputs = {"sea": sea.words(), "heading_deg": heading_deg, "duration_s": duration, "seed_entropy": int(entropy),
               "seed_index": int(index), "dt_s": dt, "components": n, "band_rad_s": [lo, hi], **setup.inputs(),
               "case": str(setup.case.path), **({"run_key": key} if key else {})}

@@ -32,7 +32,7 @@ IMPACT_RESAMPLES = 499
 @dataclass
 class SeaRecords:
     """The analysed part of every realisation: name -> list of 1-D arrays (one a seed), in the
-    quantity's unit; dt (s), the analysed length per seed (s), the cut (s) and each seed's cost."""
+    quantity's unit; dt (s), the analysed length per seed (s), the cut (s) and each seed's CPU s."""
     series: dict
     units: dict
     dt: float
@@ -40,7 +40,6 @@ class SeaRecords:
     cut_s: float
     cut_why: str
     cpu_s: list
-    wall_s: list
     impacts: dict = field(default_factory=dict)     # probe -> list (per seed) of [ProbeImpacts]
     eta: list = field(default_factory=list)         # wave elevation per seed (m)
 
@@ -57,7 +56,7 @@ def read_records(run_dir, specs, results):
     from .impacts import default_threshold, impact_statistics
 
     series, units, impacts, eta, rows = {}, {}, {}, [], []
-    cpu, wall = [], []
+    cpu = []
     dt = analysed = cut = None
     for spec, res in zip(specs, results):
         with h5py.File(Path(run_dir) / f"{spec.key}_{res.provenance['key']}.h5", "r") as h:
@@ -82,7 +81,6 @@ def read_records(run_dir, specs, results):
             eta.append(h["eta"][keep])
             analysed, cut = float(t[-1] - t[keep][0] + dt), res.cut
         cpu.append(res.cpu_time)
-        wall.append(res.wall_time)
     if rows:
         # one threshold per probe for every seed (hybrid.impacts.default_threshold of all their rows),
         # so that the seeds' impacts are peaks over the same level and can be fitted together
@@ -92,7 +90,7 @@ def read_records(run_dir, specs, results):
         for names, tk, pk, wk, _ in rows:
             for p in impact_statistics(tk, pk, names, thresholds, wk):
                 impacts.setdefault(p.name, []).append(p)
-    return SeaRecords(series, units, dt, analysed, cut, results[0].cut_why, cpu, wall, impacts, eta)
+    return SeaRecords(series, units, dt, analysed, cut, results[0].cut_why, cpu, impacts, eta)
 
 
 def spectral_stds(setup, sea, heading_deg, band):
@@ -229,12 +227,12 @@ class SimulatedTime:
     """A progress bar of simulated seconds over all realisations, read from the run files as the
     workers write them (every few seconds; a file being written is skipped until the next look)."""
 
-    def __init__(self, run_dir, specs, total, disable=False, every_s=5.0, stems=None):
+    def __init__(self, run_dir, stems, total, disable=False, every_s=5.0):
         from tqdm import tqdm
 
-        self.keys = stems or [s.key for s in specs]        # the runs' file stems (key_provenance)
+        self.keys = stems                                  # the runs' file stems (key_provenance)
         self.run_dir = Path(run_dir)
-        self.bar = tqdm(total=round(total), desc=f"{len(specs)} realisations, simulated", unit="s", disable=disable)
+        self.bar = tqdm(total=round(total), desc=f"{len(stems)} realisations, simulated", unit="s", disable=disable)
         self.every_s, self._stop, self._seen = every_s, threading.Event(), {}
         self._full = total / max(len(self.keys), 1)
         self._thread = None if disable else threading.Thread(target=self._watch, daemon=True)
@@ -281,7 +279,7 @@ def run_sea_state(case_path, setup, sea, out, *, seeds=10, duration=10800.0, ent
     run_dir = Path(out).resolve() / "runs"
     t0 = time.perf_counter()
     stems = [f"{s.key}_{for_run(str(Path(case_path).resolve()), s).key}" for s in specs]
-    with SimulatedTime(run_dir, specs, seeds * duration, disable=not progress, stems=stems):
+    with SimulatedTime(run_dir, stems, seeds * duration, disable=not progress):
         results = run_sweep(case_path, specs, out, jobs=jobs, scheduler=scheduler, progress=False,
                             desc="realisations")
     wall = time.perf_counter() - t0

@@ -31,6 +31,7 @@ MIN_COMPONENTS = 200
 DECAYED = math.log(100.0)   # a free mode's start-up has died to 1 % after ln(100) / (zeta w) s
 MIN_CUT_S = 100.0           # s: at least this much of a record is cut, whatever the modes say
 WELL_DAMPED = 0.01          # modes damped less than this do not set the cut (they hardly decay)
+RAMP_PEAK_PERIODS = 2.0     # the sea's force ramped up over this many peak periods
 
 
 def read_table(path):
@@ -152,3 +153,15 @@ def transient_cut(free_modes, ramp_time):
            (f"; the modes at {', '.join(f'{w:.3g}' for w in undamped)} rad/s are damped too little to set it"
             if undamped else ""))
     return cut, why
+
+
+def start_up(sea, free_modes, duration):
+    """(ramp s, cut s, why) of a realisation of `duration` s: the force ramped up over
+    RAMP_PEAK_PERIODS peak periods, the record cut by transient_cut; InputError naming --duration
+    when the cut takes half the run or more."""
+    ramp = RAMP_PEAK_PERIODS * sea.peak_period
+    cut, why = transient_cut(free_modes, ramp)
+    if cut >= 0.5 * duration:
+        raise InputError(f"--duration {duration:g}: the start-up cut is {why}, more than half of it; give at "
+                         f"least {2 * cut:.0f} s (10800 for 3 hours)")
+    return ramp, cut, why
