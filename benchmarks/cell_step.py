@@ -9,17 +9,19 @@ cell-step, pressure iterations per solve, and the roll moment's and sway force's
 harmonics over the record against the baseline's (what the lever moves).
 
 Levers:
-  normals      the interface's normals made for the interface force kept for the next step's
-               first advection sweep (vof2d.advection.advect_kernel's `fresh`): bit-identical,
-               the default;
+  step         the coupling step as one numba call (vof2d.stepping.advance_multigrid: the
+               sub-steps, their limits, loads and probes; the default) against the same
+               sub-steps driven from Python (Tank.python_loop, the direct solvers' loop, each
+               sub-step one fused call): bit-identical;
   tol 1e-6     the pressure solve's relative residual (vof2d.poisson.TANK_TOL) 1e-6 instead of
                1e-7: measured and not taken (a tank settling to rest keeps spurious currents
                three times what tests/test_vof_tank.py allows; vof2d/poisson.py).
 
     python benchmarks/cell_step.py [--duration 20] [--repeat 5]
 
-The sub-step as one numba call (vof2d.substep, bit-identical) is not a switch here: run this
-script on a checkout before it (5a4e99d) and after for that lever.
+Levers of earlier commits are not switches here: run this script on a checkout before them
+(the sub-step as one numba call: 5a4e99d; the interface normals kept for the next sweep: the
+record at 618dd8f) and after.
 """
 from __future__ import annotations
 
@@ -37,23 +39,15 @@ import vof2d.tank as vt  # noqa: E402
 from vof2d import Tank, TankMotion  # noqa: E402
 
 W, AMP, DT = 0.6, np.radians(2.0), 0.1
-KEEP_NORMALS = vt.Tank._substep
-
-
-def forget_normals(self, h, motion):
-    """The lever off: the normals made for the interface force, but not kept for the next step."""
-    KEEP_NORMALS(self, h, motion)
-    self.vof.normals_at = -1
-
 
 def roll(t):
     return TankMotion(phi=AMP * np.sin(W * t), phi_dot=AMP * W * np.cos(W * t), phi_ddot=-AMP * W * W * np.sin(W * t))
 
 
-def measure(cells, tol, normals, duration):
+def measure(cells, tol, fused, duration):
     vt.TANK_TOL = tol
-    vt.Tank._substep = KEEP_NORMALS if normals else forget_normals
     tank = Tank(46.92, 32.23, 0.37 * 32.23, cells=cells)
+    tank.python_loop = not fused
     while tank.t < 3.0 - 1e-9:
         tank.advance(DT, roll(tank.t), roll(tank.t + DT))
     mg = tank._poisson._mg
@@ -73,8 +67,8 @@ def measure(cells, tol, normals, duration):
             "moment": complex(harm[0][1], -harm[0][2]), "force": complex(harm[1][1], -harm[1][2])}
 
 
-CONFIGS = (("before (normals made twice)", 1e-7, False), ("normals kept (the default)", 1e-7, True),
-           ("tol 1e-6 alone (not taken)", 1e-6, False), ("both", 1e-6, True))
+CONFIGS = (("the step from Python", 1e-7, False), ("the step one numba call (the default)", 1e-7, True),
+           ("tol 1e-6 alone (not taken)", 1e-6, True))
 
 
 def main(argv=None):
@@ -90,8 +84,8 @@ def main(argv=None):
     for cells, duration in (((96, 68), 4 * a.duration), ((192, 136), a.duration)):
         best = {}
         for _ in range(a.repeat):
-            for name, tol, normals in CONFIGS:
-                r = measure(cells, tol, normals, duration)
+            for name, tol, fused in CONFIGS:
+                r = measure(cells, tol, fused, duration)
                 if name not in best or r["cpu_per_cell_step"] < best[name]["cpu_per_cell_step"]:
                     best[name] = r
         base = best[CONFIGS[0][0]]
@@ -104,7 +98,6 @@ def main(argv=None):
                   f"({r['cpu_per_cell_step'] / base['cpu_per_cell_step'] - 1:+.1%}), {r['iterations']:.2f} iterations "
                   f"a solve; roll moment {abs(r['moment']):.6e} N m ({dm:+.3%}), sway force {abs(r['force']):.6e} N ({df:+.3%})")
     vt.TANK_TOL = default_tol
-    vt.Tank._substep = KEEP_NORMALS
 
 
 if __name__ == "__main__":

@@ -406,15 +406,17 @@ def test_a_motion_too_violent_for_the_grid_stops_instead_of_hanging():
     assert t.t == pytest.approx(0.01)
 
 
-def test_the_fused_sub_step_is_its_stages_called_one_by_one():
-    """vof2d.substep.substep_multigrid (one numba call a sub-step) against predict, the multigrid
-    solve and finish called one by one from Python: the same fields and loads to the bit, so the
-    fused call is only a way of calling the stages (a stage left out or reordered in it fails)."""
+def test_the_fused_step_is_its_stages_called_one_by_one():
+    """vof2d.stepping.advance_multigrid (one numba call a coupling step: its sub-steps, each the
+    fused substep_multigrid, and their loads and probe pressures) against the Python loop of
+    the direct solvers calling predict, the multigrid solve and finish one by one: the same
+    fields, loads, probe pressures and peaks to the bit, so the fused step is only a way of
+    calling the stages (a stage left out or reordered in it fails)."""
     from vof2d import substep
 
-    def one_by_one(self, h, motion):
+    def one_by_one(self, h, motion, gx, gy):
         vof, mg = self.vof, self._poisson._mg
-        substep.predict(*self._stage_args(h, motion))
+        substep.predict(*self._stage_args(h, motion, gx, gy))
         vof.advected()
         p = mg.solve(self._cu, self._cv, self._rhs, self.p)
         substep.finish(self._us, self._vs, p, self._ru, self._rv, h, self.dx, self.dy, self.u, self.v)
@@ -424,12 +426,17 @@ def test_the_fused_sub_step_is_its_stages_called_one_by_one():
     w = 0.9 * np.sqrt(9.81 * np.pi * np.tanh(np.pi * 0.35))
     motion = lambda t: TankMotion(a_origin=(0.3 * np.sin(w * t), 0.0), phi=0.02 * np.sin(w * t),
                                   phi_dot=0.02 * w * np.cos(w * t), phi_ddot=-0.02 * w * w * np.sin(w * t))
-    fused, split = Tank(1.0, 0.7, 0.35, cells=(40, 28)), Tank(1.0, 0.7, 0.35, cells=(40, 28))
+    probes = [(0.5, 0.0), (0.5, 0.35), (-0.5, 0.3), (0.3, 0.7)]
+    fused, split = (Tank(1.0, 0.7, 0.35, cells=(40, 28), pressure_probes=probes) for _ in range(2))
     split._substep = one_by_one.__get__(split)
+    split.python_loop = True
     for k in range(40):
         a = fused.advance(0.05, motion(0.05 * k), motion(0.05 * (k + 1)))
         b = split.advance(0.05, motion(0.05 * k), motion(0.05 * (k + 1)))
-        assert (a.force_x, a.force_y, a.moment) == (b.force_x, b.force_y, b.moment)
+        assert (a.force_x, a.force_y, a.moment, a.liquid_volume) == (b.force_x, b.force_y, b.moment, b.liquid_volume)
+        if k % 3 == 0:
+            for x, y in zip(fused.take_pressures(wetness=True), split.take_pressures(wetness=True)):
+                assert np.array_equal(x, y)
     assert fused.steps == split.steps > 40
     for name in ("u", "v", "p"):
         assert np.array_equal(getattr(fused, name), getattr(split, name)), name

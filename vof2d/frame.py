@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 
 def origin_offset(centre, phi):
@@ -46,6 +47,20 @@ class TankMotion:
 
     def uniform_acceleration(self, g):
         """R^T (g - a_O) in tank axes: the part of f that is the same everywhere."""
-        gx, gy = -self.a_origin[0], -g - self.a_origin[1]
-        c, s = np.cos(self.phi), np.sin(self.phi)
-        return c * gx + s * gy, -s * gx + c * gy
+        return uniform_acceleration(self.a_origin[0], self.a_origin[1], self.phi, g)
+
+    def as_array(self):
+        """(a_x, a_y, phi, phi_dot, phi_ddot): what the numba stepping (vof2d.stepping) takes."""
+        return np.array([self.a_origin[0], self.a_origin[1], self.phi, self.phi_dot, self.phi_ddot], float)
+
+    @classmethod
+    def from_array(cls, m):
+        return cls((float(m[0]), float(m[1])), float(m[2]), float(m[3]), float(m[4]))
+
+
+@njit(cache=True, nogil=True)
+def uniform_acceleration(ax, ay, phi, g):
+    """R^T (g - a_O) in tank axes for a_O = (ax, ay) (inertial) and the tank at phi."""
+    gx, gy = -ax, -g - ay
+    c, s = np.cos(phi), np.sin(phi)
+    return c * gx + s * gy, -s * gx + c * gy

@@ -63,39 +63,6 @@ def _mass_moments(c, rl, rg, x_c, y_c, px, py):
     return m, mx, my
 
 
-def momenta(tank):
-    """(P_x, P_y, H_z): the fluid's momentum and angular momentum about moment_centre, per metre."""
-    vol = tank.dx * tank.dy
-    px, py = tank.moment_centre
-    sx, sy, sh = _face_moments(tank.vof.c, tank.u, tank.v, tank.liquid.density, tank.gas.density,
-                               tank.x_f, tank.y_c, tank.x_c, tank.y_f, px, py)
-    return sx * vol, sy * vol, sh * vol
-
-
-def body_force_loads(tank, motion):
-    """(F_x, F_y, M_z) of the body force on the whole fluid (N/m, N m/m)."""
-    gx, gy = motion.uniform_acceleration(tank.g)
-    vol = tank.dx * tank.dy
-    px, py = tank.moment_centre
-    m, xm, ym = _mass_moments(tank.vof.c, tank.liquid.density, tank.gas.density, tank.x_c, tank.y_c, px, py)
-    mass, xm, ym = m * vol, xm * vol, ym * vol            # mass and its first moments
-    fx, fy, mz = mass * gx, mass * gy, xm * gy - ym * gx
-    if motion.phi_dot != 0.0 or motion.phi_ddot != 0.0:
-        fu, fv = tank._rotation_force(motion)
-        # the face momenta's sums with the per-unit-mass force in place of the velocity
-        sx, sy, sh = _face_moments(tank.vof.c, fu, fv, tank.liquid.density, tank.gas.density,
-                                   tank.x_f, tank.y_c, tank.x_c, tank.y_f, px, py)
-        fx, fy, mz = fx + sx * vol, fy + sy * vol, mz + sh * vol
-    return fx, fy, mz
-
-
-def substep_loads(tank, motion, before, after, h):
-    """Loads over a sub-step of length h, from the momenta before and after it (momenta())."""
-    fx, fy, mz = body_force_loads(tank, motion)
-    return Loads(fx - (after[0] - before[0]) / h, fy - (after[1] - before[1]) / h,
-                 mz - (after[2] - before[2]) / h, tank.vof.volume(), tank.t - 0.5 * h)
-
-
 def _extrapolate(history, t_end):
     """Loads at t_end from those of the last two sub-steps (each at its sub-step's middle)."""
     l1 = history[-1]

@@ -15,9 +15,9 @@ One sub-step:
      at 1000:1 its error is (rho_l/rho_g)(h w)^2, 55 % on the first sloshing frequency at 50
      cells, blow-up at 100.)
 Sub-steps are chosen inside the caller's step by the CFL, viscous and body-force limits. The
-stages are numba functions (vof2d.substep); on the default multigrid solver a sub-step is one
-call that releases the GIL (two tanks on two threads overlap only there: the Python around it,
-the sub-step loop below, holds the GIL).
+stages are numba functions (vof2d.substep); on the default multigrid solver the whole step,
+its sub-steps and what is booked after each, is one call that releases the GIL
+(vof2d.stepping): two tanks on two threads overlap for all of it.
 """
 from __future__ import annotations
 
@@ -27,14 +27,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from .advection import VolumeFraction
-from .faces import max_abs, pressure_system, rotation_force
+from .faces import max_abs, pressure_system
 from .frame import TankMotion
 from .gravity import mean_interface_potential
-from .loads import Loads, _extrapolate, momenta, substep_loads
+from .loads import Loads, _extrapolate
 from .multigrid import PressureSolveError
 from .plic import reconstruct
 from .poisson import TANK_TOL, PressureSolver
 from .pressure import outside, point_pressures
+from .stepping import (NAN_AFTER, NAN_BEFORE, OK, SOLVE_FAILED, TOO_FAST, advance_multigrid, book_substep,
+                       momenta, plan_substep, stable_step)
 from .substep import finish, predict, substep_multigrid
 
 
@@ -107,6 +109,7 @@ class Tank:
         self.n0, self.n1 = n0, n1
         self.dx, self.dy = self.breadth / n0, self.height / n1
         self.liquid, self.gas, self.g, self.cfl = liquid, gas, float(g), float(cfl)
+        self._nu = max(liquid.viscosity, gas.viscosity)      # the explicit viscous limit's
         if max_substep is not None and not (math.isfinite(max_substep) and max_substep > 0):
             raise ValueError(f"max_substep must be a finite number > 0 s, or None (got {max_substep})")
         self.max_substep = max_substep
@@ -139,7 +142,8 @@ class Tank:
         # (time, loads) of the last two sub-steps, kept across advance() calls: a coupling step of
         # one sub-step extrapolates its end load from the step before it (alone, its load belongs
         # to the sub-step's middle: half a step late, 1.6 % of the FPSO's roll at 56 %, 0.45 rad/s)
-        self._history = []
+        self._hist = np.zeros((2, 5))      # rows (F_x, F_y, M, liquid area, t): Loads' fields
+        self._nhist = 0
         self.volume0 = self.vof.volume()
         self._reset_pressure_history()
         self._poisson = PressureSolver(n0, n1, poisson, tol=TANK_TOL)
@@ -204,38 +208,21 @@ class Tank:
         return p - p.mean()
 
     # ------------------------------------------------------------ stepping
-    def _rotation_force(self, motion):
-        """Per-unit-mass Euler, centrifugal and Coriolis forces at the x- and y-faces (tank axes), in
-        work arrays that the next call overwrites."""
-        fu, fv = self._bu, self._bv
-        w, wd = motion.phi_dot, motion.phi_ddot
-        if w != 0.0 or wd != 0.0:
-            rotation_force(self.u, self.v, self.x_f, self.y_c, self.x_c, self.y_f, w, wd, fu, fv)
-        else:
-            fu[...] = 0.0
-            fv[...] = 0.0
-        return fu, fv
-
     def stable_substep(self, motion, umax=None):
         """The largest stable sub-step (s) under the motion; umax: the largest speed, if known."""
         umax = max_abs(self.u, self.v) if umax is None else umax
         if not math.isfinite(umax):
             raise TankError(f"NaN in the velocity at t = {self.t:.4g} s, before the sub-step")
-        umax = max(umax, 1e-12)
-        h = self.cfl * min(self.dx, self.dy) / umax
-        nu = max(self.liquid.viscosity, self.gas.viscosity)
-        h = min(h, 0.2 * min(self.dx, self.dy) ** 2 / nu)
         gx, gy = motion.uniform_acceleration(self.g)
-        acc = math.hypot(gx, gy) + abs(motion.phi_ddot) * self.breadth + motion.phi_dot**2 * self.breadth
-        h = min(h, 0.5 * math.sqrt(min(self.dx, self.dy) / max(acc, 1e-12)))
-        if self.max_substep:
-            h = min(h, self.max_substep)
-        return h
+        return stable_step(umax, self.cfl, self.dx, self.dy, self._nu, gx, gy, motion.phi_dot, motion.phi_ddot,
+                           self.breadth, self.max_substep or 0.0)
 
-    def _stage_args(self, h, motion):
-        """vof2d.substep.predict's arguments for a sub-step of h under the motion."""
+    def _stage_args(self, h, motion, gx=None, gy=None):
+        """vof2d.substep.predict's arguments for a sub-step of h under the motion (gx, gy: its
+        uniform acceleration, if known)."""
         vof = self.vof
-        gx, gy = motion.uniform_acceleration(self.g)
+        if gx is None:
+            gx, gy = motion.uniform_acceleration(self.g)
         rl, rg = self.liquid.density, self.gas.density
         return (vof.c, *vof.kernel_args(), self.u, self.v, self._rho_old, self._mu, self._mx, self._my, self._us,
                 self._vs, self._ru, self._rv, self._fu, self._fv, self._bu, self._bv, self._iu, self._iv, self._cu,
@@ -243,17 +230,18 @@ class Tank:
                 rg * self.gas.viscosity, rl * self.liquid.viscosity, self.walls == "slip", motion.phi_dot,
                 motion.phi_ddot, gx, gy, -0.5 * self.breadth)
 
-    def _substep(self, h, motion):
-        """One sub-step of h under the motion (vof2d.substep: on multigrid one numba call)."""
+    def _substep(self, h, motion, gx=None, gy=None):
+        """One sub-step of h under the motion, from Python (the direct solvers' loop; on multigrid
+        the fused call, vof2d.substep)."""
         vof = self.vof
         if self._poisson.method == "multigrid":
             mg = self._poisson._mg
-            p, it, res = substep_multigrid(*self._stage_args(h, motion), self.p, *mg.kernel_args())
+            p, it, res = substep_multigrid(*self._stage_args(h, motion, gx, gy), self.p, *mg.kernel_args())
             vof.advected()
             mg.count(it, res)
             self.p = p
         else:
-            predict(*self._stage_args(h, motion))
+            predict(*self._stage_args(h, motion, gx, gy))
             vof.advected()
             self._solve(self._us, self._vs, self._ru, self._rv, h)
         vof.normals_at = vof.steps               # predict ended on the new c's normals
@@ -289,56 +277,98 @@ class Tank:
         with _single_thread_blas():
             return self._advance(dt, motion, motion_end)
 
+    python_loop = False          # True: sub-steps from Python also on multigrid (for checks)
+
     def _advance(self, dt, motion, motion_end):
-        end = self.t + dt
         backup = (self.vof.c.copy(), self.u.copy(), self.v.copy(), self.p.copy(), self.t, self.steps,
-                  self.vof.steps, list(self._history), list(self._p_history), self._p_peak.copy(), self._last_motion)
+                  self.vof.steps, self._hist.copy(), self._nhist, self._p_hist.copy(), self._p_hist_t.copy(),
+                  self._n_phist, self._p_peak.copy(), self._p_wet.copy(), self._last_motion)
         start_t = self.t
-        history = self._history      # (time, loads) of the last two sub-steps
-        umax = None                  # the largest speed, from the blow-up check of the last sub-step
-        before = momenta(self)       # each sub-step's "after" is the next one's "before"
+        m0 = motion.as_array()
+        m1 = m0 if motion_end is None else motion_end.as_array()
+        step = self._step_python if self.python_loop or self._poisson.method != "multigrid" else self._step_numba
+        status, umax, stable, why = step(dt, m0, m1, motion_end is not None)
+        if status != OK:
+            at = self.t
+            self._restore(backup)
+            self.vof.normals_at = -1             # the failed sub-step overwrote them
+            if status == NAN_BEFORE:
+                raise TankError(f"NaN in the velocity at t = {at:.4g} s, before the sub-step")
+            if status == SOLVE_FAILED:
+                raise TankError(f"the sub-step at t = {at:.4g} s failed ({why}); state rolled back to "
+                                f"t = {start_t:.4g} s. Lower the coupling step or refine the grid")
+            if status == NAN_AFTER:
+                raise TankError(f"NaN in the velocity at t = {at:.4g} s; state rolled back to "
+                                f"t = {start_t:.4g} s. Lower the coupling step or refine the grid")
+            cause = (f"the speed reached {umax:.3g} m/s, beyond {self.speed_bound:.3g} m/s "
+                     "(50 sqrt(g (breadth + height)))" if status == TOO_FAST else
+                     f"the stable sub-step fell to {stable:.3g} s, below 1/{MAX_SUBSTEPS} of the {dt:.3g} s step")
+            raise TankError(f"at t = {at:.4g} s {cause}: the motion is too violent for this grid; state "
+                            f"rolled back to t = {start_t:.4g} s. Check the motion's amplitude and frequency")
+        return _extrapolate([Loads(*map(float, row)) for row in self._hist[:self._nhist]], start_t + dt)
+
+    def _step_numba(self, dt, m0, m1, blend):
+        """The step as one numba call (vof2d.stepping.advance_multigrid): (status, umax, stable, why)."""
+        vof, mg = self.vof, self._poisson._mg
+        rl, rg = self.liquid.density, self.gas.density
+        px, py = self.moment_centre
+        mid = np.empty(5)
+        (status, self.t, steps, vof.steps, fresh, umax, stable, p, iters, res, self._nhist,
+         self._n_phist) = advance_multigrid(
+            vof.c, *vof.kernel_args()[:6], vof.steps, vof.normals_at == vof.steps, self.u, self.v, self._rho_old,
+            self._mu, self._mx, self._my, self._us, self._vs, self._ru, self._rv, self._fu, self._fv, self._bu,
+            self._bv, self._iu, self._iv, self._cu, self._cv, self._rhs, self.x_f, self.y_c, self.x_c, self.y_f,
+            self.dx, self.dy, rg, rl, rg * self.gas.viscosity, rl * self.liquid.viscosity, self.walls == "slip",
+            -0.5 * self.breadth, self.p, *mg.kernel_args(), m0, m1, blend, self.t, dt, self.g, self.cfl, self._nu,
+            self.breadth, self.height, self.max_substep or 0.0, self.speed_bound, MAX_SUBSTEPS, float(px),
+            float(py), self._hist, self._nhist, self.pressure_probes, self._probe_i, self._probe_j, self._p_peak,
+            self._p_wet, self._p_hist, self._p_hist_t, self._n_phist, mid)
+        self.steps += steps
+        mg.iterations += iters
+        mg.solves += steps
+        self.p = p
+        vof.normals_at = vof.steps if fresh else -1
+        self._last_motion = TankMotion.from_array(mid)
+        why = (f"pressure multigrid-CG did not reach {mg.tol:g} in {mg.max_iter} iterations (residual {res:.2e})"
+               if status == SOLVE_FAILED else "")
+        return status, umax, stable, why
+
+    def _step_python(self, dt, m0, m1, blend):
+        """The step's sub-steps from Python around self._substep (the direct solvers; the same
+        plan and booking as the numba step): (status, umax, stable, why)."""
+        end, start_t = self.t + dt, self.t
+        rl, rg = self.liquid.density, self.gas.density
+        px, py = self.moment_centre
+        before = np.empty(3)
+        momenta(self.vof.c, self.u, self.v, rl, rg, self.x_f, self.y_c, self.x_c, self.y_f, px, py, self.dx, self.dy,
+                before)
+        vals = np.empty(len(self.pressure_probes))
+        mid = np.empty(5)
+        umax, first = 0.0, True
         while self.t < end - 1e-12 * dt:
-            s = (self.t - start_t) / dt
-            m = motion if motion_end is None else motion.mix(motion_end, s)
-            stable = self.stable_substep(m, umax)
-            # the stable sub-step itself, not the step's remainder, says whether the flow is blowing up
-            too_fast = umax is not None and umax > self.speed_bound
-            if too_fast or stable < dt / MAX_SUBSTEPS:
-                self._restore(backup)
-                cause = (f"the speed reached {umax:.3g} m/s, beyond {self.speed_bound:.3g} m/s "
-                         f"(50 sqrt(g (breadth + height)))" if too_fast else
-                         f"the stable sub-step fell to {stable:.3g} s, below 1/{MAX_SUBSTEPS} of the {dt:.3g} s step")
-                raise TankError(f"at t = {self.t:.4g} s {cause}: the motion is too violent for this grid; state "
-                                f"rolled back to t = {start_t:.4g} s. Check the motion's amplitude and frequency")
-            h = min(stable, end - self.t)
-            n_left = math.ceil((end - self.t) / h - 1e-9)
-            h = (end - self.t) / n_left
-            mid = motion if motion_end is None else motion.mix(motion_end, s + 0.5 * h / dt)
+            status, h, stable, umax, gx, gy = plan_substep(
+                self.u, self.v, m0, m1, blend, self.t, start_t, dt, umax, first, self.g, self.cfl, self.dx, self.dy,
+                self._nu, self.breadth, self.max_substep or 0.0, self.speed_bound, MAX_SUBSTEPS, mid)
+            if status != OK:
+                return status, umax, stable, ""
+            first = False
+            motion = TankMotion.from_array(mid)
             try:
-                self._substep(h, mid)
+                self._substep(h, motion, gx, gy)
             except PressureSolveError as e:          # a NaN reached the pressure solve
-                self._restore(backup)
-                raise TankError(f"the sub-step at t = {self.t:.4g} s failed ({e}); state rolled back to "
-                                f"t = {start_t:.4g} s. Lower the coupling step or refine the grid") from e
+                return SOLVE_FAILED, umax, stable, str(e)
             self.t += h
             self.steps += 1
             umax = max_abs(self.u, self.v)
             if not math.isfinite(umax):
-                self._restore(backup)
-                raise TankError(f"NaN in the velocity at t = {self.t:.4g} s; state rolled back to "
-                                f"t = {start_t:.4g} s. Lower the coupling step or refine the grid")
-            after = momenta(self)
-            history = (history + [substep_loads(self, mid, before, after, h)])[-2:]
-            self._history = history
-            before = after
-            self._last_motion = mid
-            if len(self.pressure_probes):
-                # each sub-step's, at its middle as the loads: a peak between two rows is kept
-                vals = self.pressure_at(self.pressure_probes)
-                np.maximum(self._p_peak, vals, out=self._p_peak)
-                np.maximum(self._p_wet, self.probe_wetness(), out=self._p_wet)
-                self._p_history = (self._p_history + [(self.t - 0.5 * h, vals)])[-2:]
-        return _extrapolate(history, end)
+                return NAN_AFTER, umax, stable, ""
+            self._last_motion = motion
+            self._nhist, self._n_phist = book_substep(
+                self.vof.c, self.u, self.v, self.p, self._bu, self._bv, rl, rg, self.x_f, self.y_c, self.x_c,
+                self.y_f, px, py, self.dx, self.dy, self.height, h, self.t, mid, gx, gy, before, self._hist,
+                self._nhist, self.pressure_probes, self._probe_i, self._probe_j, self._p_peak, self._p_wet,
+                self._p_hist, self._p_hist_t, self._n_phist, vals)
+        return OK, umax, 0.0, ""
 
     def impulsive_start(self, vx, vy, omega=0.0):
         """The tank set moving impulsively, its origin at (vx, vy) (inertial axes, m/s) and turning at
@@ -354,7 +384,7 @@ class Tank:
         p_keep = self.p
         self._project(us, vs, ru, rv, 1.0)
         self.p = p_keep                      # the impulse is not the pressure of the flow
-        self._history = []                   # the loads before the impulse do not continue
+        self._nhist = 0                      # the loads before the impulse do not continue
         self._reset_pressure_history()
 
     def start_flow(self, surface, velocity, motion=None):
@@ -381,13 +411,16 @@ class Tank:
         self.p = self._hydrostatic_pressure(motion)      # the first pressure solve's starting guess
 
     def _restore(self, b):
-        (self.vof.c[...], self.u, self.v, self.p, self.t, self.steps, self.vof.steps, self._history,
-         self._p_history, self._p_peak, self._last_motion) = b
+        (self.vof.c[...], self.u, self.v, self.p, self.t, self.steps, self.vof.steps, self._hist, self._nhist,
+         self._p_hist, self._p_hist_t, self._n_phist, self._p_peak, self._p_wet, self._last_motion) = b
 
     # ------------------------------------------------------------ pressures
 
     def _reset_pressure_history(self):
-        self._p_history = []                 # (time, values) of the last two sub-steps' probe pressures
+        # the last two sub-steps' probe pressures (rows) and times (each at its sub-step's middle)
+        self._p_hist = np.zeros((2, len(self.pressure_probes)))
+        self._p_hist_t = np.zeros(2)
+        self._n_phist = 0
         self._reset_pressure_peaks()
 
     def _reset_pressure_peaks(self):
@@ -414,14 +447,14 @@ class Tank:
         (extrapolated from the last two sub-steps, as the loads), and the largest value of any
         sub-step since the last call, which this call starts again. wetness: (value, peak, wet),
         wet the largest liquid fraction of each probe's cell over the same sub-steps."""
-        hist = self._p_history
-        if not hist:
+        n = self._n_phist
+        if not n:
             value = self.pressure_at(self.pressure_probes)
-        elif len(hist) == 1:
-            value = hist[-1][1]
+        elif n == 1:
+            value = self._p_hist[0].copy()
         else:
-            (t0, v0), (t1, v1) = hist
-            value = v1 + (self.t - t1) / (t1 - t0) * (v1 - v0)
+            (t0, t1), (v0, v1) = self._p_hist_t, self._p_hist
+            value = v1 + (self.t - float(t1)) / (float(t1) - float(t0)) * (v1 - v0)
         peak = np.maximum(self._p_peak, value)
         wet = np.maximum(self._p_wet, self.probe_wetness())
         self._reset_pressure_peaks()
