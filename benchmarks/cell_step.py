@@ -1,4 +1,4 @@
-"""CPU per cell-step of the vof2d tank solver, each lever of issue 26 on its own and together.
+"""CPU per cell-step of the vof2d tank solver, each lever of issue 26 on its own.
 
 The FPSO tank section (46.92 x 32.23 m, 37 % fill) rolled 2 deg at 0.6 rad/s about its bottom
 centre, coupling step 0.1 s, on 96 x 68 and 192 x 136 cells; after a 3 s warm-up (numba's
@@ -20,8 +20,8 @@ Levers:
     python benchmarks/cell_step.py [--duration 20] [--repeat 5]
 
 Levers of earlier commits are not switches here: run this script on a checkout before them
-(the sub-step as one numba call: 5a4e99d; the interface normals kept for the next sweep: the
-record at 618dd8f) and after.
+(the sub-step as one numba call: 5a4e99d; the interface normals kept for the next sweep: this
+script as it was at 2f550c1, records/cell_step.txt) and after.
 """
 from __future__ import annotations
 
@@ -39,6 +39,7 @@ import vof2d.tank as vt  # noqa: E402
 from vof2d import Tank, TankMotion  # noqa: E402
 
 W, AMP, DT = 0.6, np.radians(2.0), 0.1
+
 
 def roll(t):
     return TankMotion(phi=AMP * np.sin(W * t), phi_dot=AMP * W * np.cos(W * t), phi_ddot=-AMP * W * W * np.sin(W * t))

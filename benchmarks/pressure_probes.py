@@ -3,8 +3,9 @@
 The FPSO's transverse section at 18 % (46.92 x 32.23 m, 5.80 m of water) on two grids, started
 on a sloshing surface and advanced under a steady sway acceleration. Printed per grid: the
 sub-step's time without probes (best of 3 runs of 10 s in 0.1 s steps), and the work the probes
-add to each sub-step (the reading, the running peak and the two-sample history, timed over 2,000
-repetitions) with the case's 7 probes and with one at every wall face centre, and its share.
+add to each sub-step inside the numba step (vof2d.stepping.book_substep with and without them:
+the reading, the running peaks and wetness and the two-sample history, timed over 2,000 calls)
+with the case's 7 probes and with one at every wall face centre, and its share.
 
     python benchmarks/pressure_probes.py
 """
@@ -34,16 +35,31 @@ def run(cells, probes, seconds=10.0, dt=0.1):
 
 
 def probe_work(tank, reps=2000):
-    """Seconds per sub-step of what Tank._advance does for its probes after each sub-step."""
-    pts = tank.pressure_probes
-    peak, hist = np.full(len(pts), -np.inf), []
-    tank.pressure_at(pts)
-    c0 = time.process_time()
-    for k in range(reps):
-        vals = tank.pressure_at(pts)
-        np.maximum(peak, vals, out=peak)
-        hist = (hist + [(k, vals)])[-2:]
-    return (time.process_time() - c0) / reps
+    """Seconds per sub-step of what the step does for the tank's probes after each sub-step
+    (vof2d.stepping.book_substep with them, less without them: the reading, the running peaks
+    and wetness, the two-sample history), timed over `reps` calls from Python."""
+    from vof2d.stepping import book_substep
+
+    rl, rg = float(tank.liquid.density), float(tank.gas.density)
+    px, py = tank.moment_centre
+    mid, before = np.zeros(5), np.zeros(3)
+    hist, ph, pt = np.zeros((2, 5)), np.zeros((2, len(tank.pressure_probes))), np.zeros(2)
+    none = np.zeros((0, 2))
+
+    def book(probes, vals, p_hist):
+        book_substep(tank.vof.c, tank.u, tank.v, tank.p, tank._bu, tank._bv, rl, rg, tank.x_f, tank.y_c, tank.x_c,
+                     tank.y_f, px, py, tank.dx, tank.dy, tank.height, 0.01, 1.0, mid, 0.0, -9.81, before, hist, 2,
+                     probes, tank._probe_i, tank._probe_j, tank._p_peak, tank._p_wet, p_hist, pt, 2, vals)
+
+    cpu = []
+    for probes, vals, p_hist in ((tank.pressure_probes, np.zeros(len(tank.pressure_probes)), ph),
+                                 (none, np.zeros(0), np.zeros((2, 0)))):
+        book(probes, vals, p_hist)                   # compile
+        c0 = time.process_time()
+        for _ in range(reps):
+            book(probes, vals, p_hist)
+        cpu.append((time.process_time() - c0) / reps)
+    return cpu[0] - cpu[1]
 
 
 def main():

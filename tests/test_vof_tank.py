@@ -406,6 +406,38 @@ def test_a_motion_too_violent_for_the_grid_stops_instead_of_hanging():
     assert t.t == pytest.approx(0.01)
 
 
+def test_a_step_that_fails_part_way_leaves_no_trace():
+    """A coupling step whose motion ends in an acceleration of 1e4 m/s^2 blows the flow up after
+    several sub-steps (each booked: loads, probe pressures, peaks, wetness); the TankError names
+    the speed, and the tank rolled back goes on exactly as a twin that never tried the step:
+    fields, loads, probe values, peaks and wetness to the bit."""
+    from vof2d import TankError
+
+    probes = [(0.5, 0.0), (0.5, 0.35), (-0.5, 0.3), (-0.5, 0.6)]     # the last wetted only by the failed step
+    w = 0.9 * np.sqrt(9.81 * np.pi * np.tanh(np.pi * 0.35))
+    motion = lambda t: TankMotion(a_origin=(0.5 * np.sin(w * t), 0.0))
+    tried, twin = (Tank(1.0, 0.7, 0.35, cells=(20, 14), pressure_probes=probes) for _ in range(2))
+    dt = 0.05
+    for k in range(10):
+        for t in (tried, twin):
+            t.advance(dt, motion(k * dt), motion((k + 1) * dt))
+    for t in (tried, twin):
+        t.take_pressures()        # peaks and wetness start again: the failed step's would show
+    steps = tried.steps
+    with pytest.raises(TankError, match=r"at t = 0.5\d* s the speed reached .* rolled back to t = 0.5 s"):
+        tried.advance(dt, motion(10 * dt), TankMotion(a_origin=(1e4, 0.0)))
+    assert tried.steps == steps and tried.t == twin.t
+    for x, y in zip(tried.take_pressures(wetness=True), twin.take_pressures(wetness=True)):
+        assert np.array_equal(x, y)
+    for k in range(10, 16):
+        a, b = (t.advance(dt, motion(k * dt), motion((k + 1) * dt)) for t in (tried, twin))
+        assert a == b
+        for x, y in zip(tried.take_pressures(wetness=True), twin.take_pressures(wetness=True)):
+            assert np.array_equal(x, y)
+    for name in ("u", "v", "p"):
+        assert np.array_equal(getattr(tried, name), getattr(twin, name)), name
+
+
 def test_the_fused_step_is_its_stages_called_one_by_one():
     """vof2d.stepping.advance_multigrid (one numba call a coupling step: its sub-steps, each the
     fused substep_multigrid, and their loads and probe pressures) against the Python loop of

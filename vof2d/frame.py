@@ -38,13 +38,6 @@ class TankMotion:
         a = np.asarray(a_centre, float) + phi_ddot * np.array([-d[1], d[0]]) - phi_dot**2 * d
         return cls((float(a[0]), float(a[1])), float(phi), float(phi_dot), float(phi_ddot))
 
-    def mix(self, other, s):
-        """Linear blend (1 - s) self + s other, for sub-steps inside a coupling step."""
-        lin = lambda p, q: (1 - s) * p + s * q
-        return TankMotion((lin(self.a_origin[0], other.a_origin[0]), lin(self.a_origin[1], other.a_origin[1])),
-                          lin(self.phi, other.phi), lin(self.phi_dot, other.phi_dot),
-                          lin(self.phi_ddot, other.phi_ddot))
-
     def uniform_acceleration(self, g):
         """R^T (g - a_O) in tank axes: the part of f that is the same everywhere."""
         return uniform_acceleration(self.a_origin[0], self.a_origin[1], self.phi, g)

@@ -11,6 +11,7 @@ that is left, so this is the wall load, weight and inertia included, without int
 pressure that is only known at cell centres next to a moving interface (that integration was
 off by 0.65 % of the inertia force at 1.5 w1, where the total force is a small residual).
 Values belong to the middle of a sub-step; advance() extrapolates them to the step's end.
+The sums are here; the balance over each sub-step is taken in vof2d.stepping.book_substep.
 """
 from __future__ import annotations
 

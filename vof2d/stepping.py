@@ -10,7 +10,7 @@ and what is booked after it (the loads, the pressure probes), around the sub-ste
   advance_multigrid the whole coupling step on the default solver: plan, the fused sub-step
                     (vof2d.substep.substep_multigrid), book, until the step's end or a failure.
                     One call that holds no GIL: two sections advance side by side on two threads,
-                    and no Python runs between sub-steps (it cost ~18 % of a sub-step at 96 x 68).
+                    and no Python runs between sub-steps (benchmarks/cell_step.py: what that saves).
 
 The direct solvers' loop (vof2d.Tank) calls plan_substep and book_substep from Python around
 its own solve; the arithmetic is the same in both, in the order the Python of the stages had.

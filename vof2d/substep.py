@@ -4,9 +4,9 @@
            and interface forces, the explicit update and the pressure system of the projection;
   finish   the pressure's mean removed, the velocity corrected and its divergence closed;
   substep_multigrid   predict, the multigrid-CG solve (vof2d.multigrid.mg_solve) and finish in
-           one call: a tank on the default solver holds the GIL once a sub-step (its two sections
-           then advance side by side on two threads), and the Python between the ~20 kernels of
-           a sub-step is gone. The direct solvers go through Python between predict and finish.
+           one call, the Python between the ~20 kernels of a sub-step gone; the default
+           solver's whole coupling step calls it from numba (vof2d.stepping). The direct
+           solvers go through Python between predict and finish.
 
 The kernels are the ones the stages were made of, called in the same order with the same
 arguments, and the means are numpy's (vof2d.sums): the results are those of the sequence of

@@ -109,14 +109,14 @@ class Tank:
         self.n0, self.n1 = n0, n1
         self.dx, self.dy = self.breadth / n0, self.height / n1
         self.liquid, self.gas, self.g, self.cfl = liquid, gas, float(g), float(cfl)
-        self._nu = max(liquid.viscosity, gas.viscosity)      # the explicit viscous limit's
+        self._nu = float(max(liquid.viscosity, gas.viscosity))      # the explicit viscous limit's
         if max_substep is not None and not (math.isfinite(max_substep) and max_substep > 0):
             raise ValueError(f"max_substep must be a finite number > 0 s, or None (got {max_substep})")
-        self.max_substep = max_substep
+        self.max_substep = None if max_substep is None else float(max_substep)
         if walls not in ("no-slip", "slip"):
             raise ValueError(f"walls must be 'no-slip' or 'slip', got {walls!r}")
         self.walls = walls
-        self.moment_centre = tuple(moment_centre)
+        self.moment_centre = (float(moment_centre[0]), float(moment_centre[1]))
         self.pressure_probes = self._probe_points(pressure_probes)
         # the cell holding each probe (a wall or roof probe: the cell beside it), whose liquid
         # fraction says whether the probe is wet
@@ -168,7 +168,7 @@ class Tank:
 
     # ------------------------------------------------------------ set-up
     def _probe_points(self, points):
-        pts = np.array(points, float).reshape(-1, 2) if len(points) else np.zeros((0, 2))
+        pts = np.ascontiguousarray(np.array(points, float).reshape(-1, 2)) if len(points) else np.zeros((0, 2))
         for k, (x, y) in enumerate(pts):
             if outside(x, y, self.breadth, self.height):
                 raise ValueError(f"pressure probe {k + 1} at ({x:g}, {y:g}) m is outside the tank "
@@ -296,9 +296,10 @@ class Tank:
                 raise TankError(f"NaN in the velocity at t = {at:.4g} s, before the sub-step")
             if status == SOLVE_FAILED:
                 raise TankError(f"the sub-step at t = {at:.4g} s failed ({why}); state rolled back to "
-                                f"t = {start_t:.4g} s. Lower the coupling step or refine the grid")
+                                f"t = {start_t:.4g} s. Lower the coupling step or refine the grid") from (
+                    why if isinstance(why, Exception) else None)
             if status == NAN_AFTER:
-                raise TankError(f"NaN in the velocity at t = {at:.4g} s; state rolled back to "
+                raise TankError(f"NaN in the velocity by t = {at:.4g} s; state rolled back to "
                                 f"t = {start_t:.4g} s. Lower the coupling step or refine the grid")
             cause = (f"the speed reached {umax:.3g} m/s, beyond {self.speed_bound:.3g} m/s "
                      "(50 sqrt(g (breadth + height)))" if status == TOO_FAST else
@@ -310,7 +311,7 @@ class Tank:
     def _step_numba(self, dt, m0, m1, blend):
         """The step as one numba call (vof2d.stepping.advance_multigrid): (status, umax, stable, why)."""
         vof, mg = self.vof, self._poisson._mg
-        rl, rg = self.liquid.density, self.gas.density
+        rl, rg = float(self.liquid.density), float(self.gas.density)
         px, py = self.moment_centre
         mid = np.empty(5)
         (status, self.t, steps, vof.steps, fresh, umax, stable, p, iters, res, self._nhist,
@@ -319,16 +320,17 @@ class Tank:
             self._mu, self._mx, self._my, self._us, self._vs, self._ru, self._rv, self._fu, self._fv, self._bu,
             self._bv, self._iu, self._iv, self._cu, self._cv, self._rhs, self.x_f, self.y_c, self.x_c, self.y_f,
             self.dx, self.dy, rg, rl, rg * self.gas.viscosity, rl * self.liquid.viscosity, self.walls == "slip",
-            -0.5 * self.breadth, self.p, *mg.kernel_args(), m0, m1, blend, self.t, dt, self.g, self.cfl, self._nu,
-            self.breadth, self.height, self.max_substep or 0.0, self.speed_bound, MAX_SUBSTEPS, float(px),
-            float(py), self._hist, self._nhist, self.pressure_probes, self._probe_i, self._probe_j, self._p_peak,
+            -0.5 * self.breadth, self.p, *mg.kernel_args(), m0, m1, blend, self.t, float(dt), self.g, self.cfl,
+            self._nu, self.breadth, self.height, self.max_substep or 0.0, self.speed_bound, MAX_SUBSTEPS, px, py,
+            self._hist, self._nhist, self.pressure_probes, self._probe_i, self._probe_j, self._p_peak,
             self._p_wet, self._p_hist, self._p_hist_t, self._n_phist, mid)
         self.steps += steps
         mg.iterations += iters
         mg.solves += steps
         self.p = p
         vof.normals_at = vof.steps if fresh else -1
-        self._last_motion = TankMotion.from_array(mid)
+        if steps:
+            self._last_motion = TankMotion.from_array(mid)
         why = (f"pressure multigrid-CG did not reach {mg.tol:g} in {mg.max_iter} iterations (residual {res:.2e})"
                if status == SOLVE_FAILED else "")
         return status, umax, stable, why
@@ -337,7 +339,7 @@ class Tank:
         """The step's sub-steps from Python around self._substep (the direct solvers; the same
         plan and booking as the numba step): (status, umax, stable, why)."""
         end, start_t = self.t + dt, self.t
-        rl, rg = self.liquid.density, self.gas.density
+        rl, rg = float(self.liquid.density), float(self.gas.density)
         px, py = self.moment_centre
         before = np.empty(3)
         momenta(self.vof.c, self.u, self.v, rl, rg, self.x_f, self.y_c, self.x_c, self.y_f, px, py, self.dx, self.dy,
@@ -356,7 +358,7 @@ class Tank:
             try:
                 self._substep(h, motion, gx, gy)
             except PressureSolveError as e:          # a NaN reached the pressure solve
-                return SOLVE_FAILED, umax, stable, str(e)
+                return SOLVE_FAILED, umax, stable, e
             self.t += h
             self.steps += 1
             umax = max_abs(self.u, self.v)
