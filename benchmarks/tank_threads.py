@@ -1,6 +1,6 @@
 """A single `hybrid run` with two VOF sections, as a user types it, with its sections advanced
-side by side (HYBRID_TANK_THREADS=2: one thread a section) and one after the other
-(HYBRID_TANK_THREADS=1, the default), one command after the other on an otherwise idle machine; prints both wall times,
+side by side (HYBRID_TANK_THREADS=2: one thread a section, as the default on 2 cores) and one after
+the other (HYBRID_TANK_THREADS=1), one command after the other on an otherwise idle machine; prints both wall times,
 their CPU and the ratio (issue 26: a single run uses the cores that are free).
 
     python benchmarks/tank_threads.py [--omega 0.6] [--fill 0.18] [--max-duration 200] [--repeat 3]

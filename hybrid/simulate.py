@@ -23,24 +23,31 @@ from irf import DOFS
 from .ship import CumminsIntegrator, Ship
 
 
-# Threads a run advances its VOF sections on, side by side (each section's sub-step is one numba
-# call that releases the GIL, vof2d.substep; the sections share nothing over a coupling step, so
-# the answer is the same to the bit). 1 (the default): one after the other, which is as fast or
-# faster on this project's runs: in a coupled run a sub-step's Python around that call (the
-# sub-step limits, the motion's blend, the momenta and loads, the probes' pressures) holds the
-# GIL, and `hybrid run ... --tank vof` side by side took 0.89 times
-# the speed (benchmarks/tank_threads.py). None: one a section up to the machine's cores. The
-# environment's HYBRID_TANK_THREADS sets it for a command (0: None).
-TANK_THREADS = (int(os.environ["HYBRID_TANK_THREADS"]) or None) if os.environ.get("HYBRID_TANK_THREADS", "").isdigit() else 1
+# Threads a run advances its VOF sections on, side by side (each section's coupling step is one
+# numba call that releases the GIL, vof2d.stepping; the sections share nothing over a step, so the
+# answer is the same to the bit). None (the default): one a section up to the machine's cores
+# (benchmarks/tank_threads.py: what it gives `hybrid run ... --tank vof`); a sweep's pool workers
+# take 1, the cores being the pool's processes. The environment's HYBRID_TANK_THREADS sets it for
+# a command (0: None; 1: one after the other).
+TANK_THREADS = ((int(os.environ["HYBRID_TANK_THREADS"]) or None) if os.environ.get("HYBRID_TANK_THREADS", "").isdigit()
+                else None)
+
+
+_pools = {}
 
 
 def tank_pool(tanks):
-    """A thread pool for advancing `tanks` side by side, or None (one VOF section, or one thread)."""
+    """A thread pool for advancing `tanks` side by side, or None (one VOF section, or one thread);
+    one pool per size for the whole process, so that the runs of a sweep share its threads."""
     from concurrent.futures import ThreadPoolExecutor
 
     vof = sum(getattr(tk, "kind", None) == "vof" for tk in tanks)
     n = min(vof, os.cpu_count() or 1) if TANK_THREADS is None else min(vof, TANK_THREADS)
-    return ThreadPoolExecutor(n, thread_name_prefix="tank") if n > 1 else None
+    if n <= 1:
+        return None
+    if n not in _pools:
+        _pools[n] = ThreadPoolExecutor(n, thread_name_prefix="tank")
+    return _pools[n]
 
 
 def coupling_step(tanks, dt, s0, guess, trial_with, commit_with, pool=None):

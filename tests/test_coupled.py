@@ -282,5 +282,5 @@ def test_the_sections_advanced_side_by_side_give_the_same_run_to_the_bit(coarse_
         r = run_regular(vof, 0.6, start="periodic", max_duration=30.0)
         runs[threads] = r.history
     assert len(vof.tanks()) == 2
-    for key in ("x", "tank_load", "probes"):
+    for key in ("x", "tank_load", "probes", "pressure", "pressure_max"):
         assert np.array_equal(runs[1][key], runs[2][key]), key
