@@ -307,6 +307,14 @@ def _ignore_interrupt():
     threadpool_limits(1, user_api="blas")
 
 
+def _run_on_dask_worker(case_path, spec, run_dir, prov):
+    """run_one on a Dask worker, its tanks one after the other: the worker's threads are the cores."""
+    from . import simulate
+
+    simulate.TANK_THREADS = 1
+    return run_one(case_path, spec, run_dir, prov)
+
+
 def _run_caught(args):
     """run_one in a pool worker: (index, record or None, why it failed or None)."""
     i, call = args
@@ -401,8 +409,8 @@ def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, d
         if not todo:
             pass
         elif scheduler is not None:
-            _on_dask(scheduler, todo, lambda c, s: c.submit(run_one, case_path, s, str(run_dir), provs[s], pure=False,
-                                                            key=f"run-{s.key}"), collect)
+            _on_dask(scheduler, todo, lambda c, s: c.submit(_run_on_dask_worker, case_path, s, str(run_dir), provs[s],
+                                                            pure=False, key=f"run-{s.key}"), collect)
         elif jobs <= 1:
             for i, s in enumerate(todo):
                 collect(s, *_run_caught((i, (case_path, s, run_dir, provs[s])))[1:])

@@ -349,8 +349,8 @@ class Tank:
         umax, first = 0.0, True
         while self.t < end - 1e-12 * dt:
             status, h, stable, umax, gx, gy = plan_substep(
-                self.u, self.v, m0, m1, blend, self.t, start_t, dt, umax, first, self.g, self.cfl, self.dx, self.dy,
-                self._nu, self.breadth, self.max_substep or 0.0, self.speed_bound, MAX_SUBSTEPS, mid)
+                self.u, self.v, m0, m1, blend, self.t, start_t, float(dt), umax, first, self.g, self.cfl, self.dx,
+                self.dy, self._nu, self.breadth, self.max_substep or 0.0, self.speed_bound, MAX_SUBSTEPS, mid)
             if status != OK:
                 return status, umax, stable, ""
             first = False
