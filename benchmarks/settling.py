@@ -4,7 +4,7 @@ on the frequency-domain solution) are carried to 3,000 s without stopping, and e
 a run is applied to the record as it stood at every time a run could have stopped:
 
   windows: today's rule before issue 26 (two 5-period windows agree within 1 %, else go on);
-  state:   hybrid.settling.run_state, the rule `hybrid rao` now uses (the forced harmonic fitted
+  state:   hybrid.settling.read and stop_at, the rule `hybrid rao` now uses (the forced harmonic fitted
            with the record's free sloshing modes, its uncertainty from the fits' scatter, and the
            run's state: settled, beating about a stable mean, or still growing).
 
@@ -85,7 +85,7 @@ def main(argv=None):
                            f"the checkout at {commit()}", "printed by: benchmarks/settling.py")))
     print(f"18 %, 96 x 68, started on the frequency-domain solution; before: the window rule, at most 1,500 s; "
           f"after: hybrid.settling, limits {', '.join(f'{w:g}: {v:.0f} s' for w, v in limits.items())} "
-          f"(1,500 s if still growing there); CPU pro rata of the {a.duration:.0f} s record's")
+          f"(a beating run later if its beat needs it, at most 1,500 s); CPU pro rata of the {a.duration:.0f} s record's")
     report(a.out, a.duration, cpu, limits)
     print()
     detail(a.out, a.duration)

@@ -10,7 +10,7 @@ import h5py
 import numpy as np
 
 from hybrid.rao import harmonic_fit, responding, window_fits
-from hybrid.settling import read
+from hybrid.settling import read, stop_at
 
 PERIODS = 5          # the case's fit_periods
 OLD_TOL = 0.01
@@ -84,12 +84,13 @@ def emulate_old(t, x, omega, a, cap=1500.0):
 
 def emulate_new(t, x, omega, a, limit, cap=1500.0):
     """Where hybrid.runs.run_regular now stops (the answer within the tolerance, else its limit,
-    or the cap for a run still growing there) and its Reading: (stop s, Reading)."""
+    later for a beating run whose beat needs it: hybrid.settling.stop_at) and its Reading:
+    (stop s, Reading)."""
     step = 2 * PERIODS * 2 * math.pi / omega
     ts = min(step, limit)
     while True:
         r = read(*at(t, x, ts), omega, a, PERIODS)
-        end = cap if r.state == "growing" else min(max(limit, r.needs()), cap)
+        end = stop_at(r, limit, cap)
         if r.done or ts >= end:
             return ts, r
         ts = min(ts + step, end)

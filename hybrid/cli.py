@@ -130,7 +130,7 @@ def cmd_run(args):
     dt = setup.time_step(args.omega)
     limit, max_duration = duration_limits(setup, args.omega, args.heading, start, args.max_duration)
     why = ("as given" if args.max_duration else
-           f"what the run must resolve; {max_duration:.0f} s, the case's max_duration, if it is still growing then")
+           f"what the run must resolve; a beating run up to {max_duration:.0f} s, the case's max_duration, if its beat needs it")
     print(f"{case.name}: omega {args.omega:g} rad/s, heading {args.heading:g} deg, tanks {setup.model}{fill}{grid}, "
           f"start {start}, dt {dt:.4g} s, until it has its answer or {limit:.0f} s ({why})", flush=True)
     from tqdm import tqdm

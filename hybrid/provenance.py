@@ -20,6 +20,19 @@ import numpy as np
 # Bump when a change to the physics or numerics changes a result (not for speed-ups that give
 # the same answers to the bit): every stored run made before is then recomputed.
 SOLVER_VERSION = "2026.12-2"    # -2: runs end by hybrid.settling (state, mean of a beating run)
+# Versions of parts that only some results use (a spec names its parts in `solver_parts`): a
+# change to one recomputes just the results that use it, its name and version joining the
+# solver's. Empty: unchanged since results carried SOLVER_VERSION alone.
+PART_VERSIONS = {
+    "regular_stop": "2",        # 2: a regular run still growing at its limit ends there (hybrid.settling.stop_at)
+}
+
+
+def solver_version(parameters) -> str:
+    """The solver version a result of `parameters` (a spec) carries: SOLVER_VERSION and the
+    versions of the parts it names."""
+    parts = [f"{name}-{PART_VERSIONS[name]}" for name in getattr(parameters, "solver_parts", ()) if PART_VERSIONS[name]]
+    return "+".join([SOLVER_VERSION, *parts])
 
 # fields of the parsed case that no run reads (where the file is, what it is called, the
 # fillings `hybrid compare` iterates over: every run names its own filling)
@@ -120,7 +133,7 @@ def case_provenance(case_path):
 def for_run(case_path, parameters) -> Provenance:
     """The provenance a run of `parameters` (a spec dataclass or dict) on this case has now."""
     c, d = case_provenance(case_path)
-    return Provenance(c, d, digest(parameters))
+    return Provenance(c, d, digest(parameters), solver_version(parameters))
 
 
 def stored_provenance(path):

@@ -81,9 +81,7 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     while True:
         h = run.run(duration, progress)
         reading = settling.read(h["t"], h["x"], omega, amplitude, sim.fit_periods, since=ramp, rel=tol)
-        # a run still growing goes on to the cap; a beating one until its later half holds two
-        # turns of the beat it shows (Reading.needs), within the cap
-        end = max_duration if reading.state == "growing" else min(max(limit, ramp + reading.needs()), max_duration)
+        end = settling.stop_at(reading, limit, max_duration, ramp)
         if reading.done or duration >= end:
             break
         duration = min(duration + 2 * sim.fit_periods * T, end)
@@ -102,11 +100,11 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
 
 
 def duration_limits(setup: Setup, omega, heading_deg=90.0, start="rest", max_duration=None):
-    """(s, s): how long a regular run goes on before it has its answer, and how long if it is still
-    growing then. Given (--max-duration), that for both; else what the run must resolve
-    (hybrid.settling.max_duration_for: eight windows, and per free mode of the coupled system the
-    shorter of its decay and three beats with the wave, the longest over the modes) and, for a run
-    still growing, the case's max_duration, which caps both."""
+    """(s, s): how long a regular run goes on before it has its answer, and the cap of a beating run
+    that needs longer to hold its beat (hybrid.settling.stop_at). Given (--max-duration), that for
+    both; else what the run must resolve (hybrid.settling.max_duration_for: eight windows, and per
+    free mode of the coupled system the shorter of its decay and three beats with the wave, the
+    longest over the modes) and the case's max_duration, which caps both."""
     if max_duration is not None:
         return max_duration, max_duration
     sim = setup.case.simulation

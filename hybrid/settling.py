@@ -30,7 +30,10 @@ until it stops growing. The longest a run goes on (`max_duration_for`) follows f
 resolve: eight windows (a trend or a mean over the later four), and for each free mode of the
 coupled system the shorter of the time its transient takes to decay to SETTLE_REL and three
 periods of its beat with the wave, the longest over the modes; never more than the case's
-max_duration, which is the cap.
+max_duration, which is the cap. A beating run without its answer there goes on until its later
+half holds BEAT_TURNS turns of the beat it shows (`Reading.needs`), within the cap; a run still
+growing there ends there (`stop_at`), reported as growing: the growth the limit has let it show
+is its answer, and going on to the cap showed none sooner (benchmarks/settling.py).
 """
 from __future__ import annotations
 
@@ -213,6 +216,12 @@ def beat_fit(c, X, window):
 def nearest(omega, modes):
     """The frequency (rad/s) of the one of `modes` ((rad/s, damping ratio) pairs) nearest omega, or None."""
     return float(min((m for m, _ in modes), key=lambda m: abs(m - omega))) if len(modes) else None
+
+
+def stop_at(reading, limit, cap, ramp=0.0):
+    """s: where a regular run whose record reads `reading` ends (see the module's text): its limit
+    (max_duration_for), later for a beating run whose beat needs it, never after the cap."""
+    return min(max(limit, ramp + reading.needs()), cap)
 
 
 def max_duration_for(omega, periods, modes, cap, ramp=0.0):

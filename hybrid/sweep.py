@@ -83,6 +83,12 @@ class RunSpec:
     __post_init__ = _check_spec
 
     @property
+    def solver_parts(self):
+        """The parts of hybrid.provenance.PART_VERSIONS its result depends on: the stop rule's limit
+        only where no max_duration is given (a given one is where the run ends, whatever its state)."""
+        return ("regular_stop",) if self.max_duration is None else ()
+
+    @property
     def key(self):
         parts = _key_parts(self, [f"a{self.amplitude:g}"] if self.amplitude is not None else [])
         if self.max_duration is not None:

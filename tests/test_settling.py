@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from hybrid.settling import (MIN_TREND_WINDOWS, SETTLE_FLOOR_DEG_PER_M, max_duration_for, nearest, read,
+from hybrid.settling import (MIN_TREND_WINDOWS, SETTLE_FLOOR_DEG_PER_M, max_duration_for, nearest, read, stop_at,
                              tolerance)
 
 W = 0.57                  # rad/s
@@ -104,3 +104,23 @@ def test_the_longest_a_run_goes_on_follows_from_its_modes():
     # several modes: the longest of their needs (here the undamped one 0.02 away: three beats, 942 s)
     modes = [(0.38, 0.08), (W + 0.02, 0.0), (W - 0.05, 0.1)]
     assert max_duration_for(W, PERIODS, modes, 5000.0, ramp=30.0) == pytest.approx(30.0 + 3 * 2 * math.pi / 0.02)
+
+
+def test_a_growing_run_ends_at_its_limit_and_a_beating_one_holds_its_beat():
+    """hybrid.settling.stop_at, where hybrid.runs.run_regular ends a run: a response still building
+    up ends at the limit (going on to the cap shows no answer sooner); two free modes 0.02 and
+    0.035 rad/s from the wave (5 % and 3 % of the response) read over 800 s beat without an answer
+    within the tolerance, and the run goes on until the later half of its record holds two turns
+    of the beat it shows (measured 0.017 rad/s: 1,477 s), within the cap."""
+    t, x = record(900.0, lambda t: A * (1 - np.exp(-(t + 200) / 1500.0)) * np.cos(W * t))
+    growing = read(t, x, W, 1.0, PERIODS)
+    assert growing.state == "growing" and stop_at(growing, 900.0, 1500.0) == 900.0
+    t, x = record(800.0, lambda t: A * np.cos(W * t) + 0.05 * A * np.cos((W + 0.02) * t + 0.3)
+                  + 0.03 * A * np.cos((W + 0.035) * t + 1.0))
+    beating = read(t, x, W, 1.0, PERIODS)
+    assert beating.state == "beating" and not beating.done
+    assert 0.01 < beating.beat < 0.04
+    turns = 2 * 2 * 2 * math.pi / beating.beat
+    assert turns > 800.0
+    assert stop_at(beating, 800.0, 5000.0, ramp=30.0) == pytest.approx(30.0 + turns)
+    assert stop_at(beating, 800.0, 1000.0) == 1000.0
