@@ -11,15 +11,16 @@ from pathlib import Path
 ROOT = Path(__file__).parents[1]
 
 
-def commit():
-    """The checkout's short commit ("... with uncommitted changes" when tracked files differ from
-    it: the figures are then not that commit's), or "unknown" outside git."""
+def commit(root=ROOT):
+    """The short commit of the checkout at root (default this one; "... with uncommitted changes"
+    when tracked files differ from it: the figures are then not that commit's), or "unknown"
+    outside git."""
     try:
-        sha = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+        sha = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True,
                              check=True).stdout.strip()
         # the records themselves left out: a record being written by `> records/x.txt` is one
         dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
-                                ":(exclude)benchmarks/records"], cwd=ROOT, capture_output=True, text=True,
+                                ":(exclude)benchmarks/records"], cwd=root, capture_output=True, text=True,
                                check=True).stdout.strip()
         return f"{sha} with uncommitted changes" if dirty else sha
     except (OSError, subprocess.CalledProcessError):
