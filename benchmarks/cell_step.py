@@ -4,7 +4,8 @@ The FPSO tank section (46.92 x 32.23 m, 37 % fill) rolled 2 deg at 0.6 rad/s abo
 centre, coupling step 0.1 s, on 96 x 68 and 192 x 136 cells; after a 3 s warm-up (numba's
 compile) each configuration runs 4 x --duration simulated seconds on 96 x 68 and --duration on
 192 x 136, --repeat times interleaved, and the least CPU (time.process_time) is kept (one
-configuration's CPU scatters by +-10 % from one measurement to the next on this machine). Printed per grid and configuration: CPU per
+configuration's CPU scatters by +-10 % from one measurement to the next on this machine).
+Printed per grid and configuration: CPU per
 cell-step, pressure iterations per solve, and the roll moment's and sway force's first
 harmonics over the record against the baseline's (what the lever moves).
 

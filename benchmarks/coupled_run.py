@@ -15,13 +15,11 @@ import math
 import time
 from pathlib import Path
 
-
-
-from hybrid.case import load_case
-from hybrid.rao import window_fits
-from hybrid.setup import Setup
-from hybrid.simulate import CoupledRun
-from hybrid.waves import RegularWave
+from hybrid.analysis.rao import window_fits
+from hybrid.input.case import load_case
+from hybrid.model.setup import Setup
+from hybrid.model.waves import RegularWave
+from hybrid.timedomain.simulate import CoupledRun
 
 ROOT = Path(__file__).parents[1]
 

@@ -7,7 +7,7 @@ case's grid (`vof_cells`, the default the grid study chose; --cells for another)
                                         [--limit N] [--part K/N] [--report] [--multisine]
                                         [--plot PNG] [--start rest|periodic]
 
-One result file per run under OUT/runs (hybrid.sweep): a rerun reads finished runs back, so the
+One result file per run under OUT/runs (hybrid.studies.sweep): a rerun reads finished runs back, so the
 sweep can be stopped and resumed across sessions. The runs are ordered so that any first part of
 the sweep spans the frequency range of every filling. Prints, from the runs' own records, each
 run's simulated, wall and CPU time, its VOF sub-steps and where its wall time went (tanks, ship
@@ -32,12 +32,12 @@ from pathlib import Path
 
 import numpy as np
 
-from hybrid.sweep import MultisineSpec, RunSpec, SweepError, done, run_sweep
+from hybrid.studies.sweep import MultisineSpec, RunSpec, SweepError, done, run_sweep
 
 ROOT = Path(__file__).parents[1]
 FILLS = (0.18, 0.37, 0.56)
 OMEGAS = np.round(np.linspace(0.30, 1.17, 30), 4)        # rad/s, 0.03 apart
-MAX_DURATION = None        # as `hybrid rao` and `compare`: each run's own limit (hybrid.runs.duration_limits)
+MAX_DURATION = None        # as `hybrid rao` and `compare`: each run's own limit (hybrid.timedomain.runs.duration_limits)
 MS_PERIOD = 2 * np.pi / 0.03                              # s: harmonics 0.03 rad/s apart, on OMEGAS
 MS_BAND = (0.285, 1.185)                                  # rad/s: the harmonics 0.30 ... 1.17
 MS_HS = 4.0                                               # m
@@ -93,9 +93,9 @@ def report_multisine(ms_specs, specs, run_dir, jobs, case_path):
 
 
 def plot(png, case_path, ms_specs, specs, run_dir, cells):
-    from hybrid.case import load_case
-    from hybrid.plots import plt
-    from hybrid.setup import Setup, frequency_domain
+    from hybrid.figures.plots import plt
+    from hybrid.input.case import load_case
+    from hybrid.model.setup import Setup, frequency_domain
 
     case = load_case(case_path)
     fine = np.linspace(0.28, 1.19, 183)
@@ -168,7 +168,8 @@ def report(specs, run_dir, jobs, case_path):
     unsettled = sum(not r.settled for _, r in fin)
     print(f"\n{len(fin)} of {len(specs)} runs finished: {sim:.0f} s simulated in {cpu:.0f} s of run CPU time "
           f"({cpu / sim:.3f} s per simulated s, {cpu / len(fin):.0f} s a run); on {jobs} processes "
-          f"{cpu / jobs / 3600:.2f} h; {unsettled} runs without their answer by their limit (hybrid.runs.duration_limits)")
+          f"{cpu / jobs / 3600:.2f} h; {unsettled} runs without their answer by their limit "
+          "(hybrid.timedomain.runs.duration_limits)")
     timed = [r for _, r in fin if (r.cost or {}).get("time_tanks_s") is not None]
     if timed:
         wall = sum(r.wall_time for r in timed)
@@ -197,8 +198,8 @@ def report(specs, run_dir, jobs, case_path):
 def report_converged(specs, run_dir, case_path):
     """The sweep's roll at the grid study's points against their grid-converged estimates
     (cases/<case>.grid_study.json, benchmarks/grid_convergence.py --summary)."""
-    from hybrid.case import load_case
-    from hybrid.grid_convergence import load_study, point_error
+    from hybrid.analysis.grid_convergence import load_study, point_error
+    from hybrid.input.case import load_case
 
     case = load_case(case_path)
     study = load_study(case.grid_study_path)
@@ -282,7 +283,7 @@ def main():
     except (ValueError, AssertionError):
         raise SystemExit(f"--part must be K/N with 0 <= K < N (got {a.part!r})")
     if a.cells is None:
-        from hybrid.case import load_case
+        from hybrid.input.case import load_case
         a.cells = tuple(load_case(a.case).tank_model.vof_cells)
     specs = specs_in_order(a.cells, a.start)
     ms_specs = multisine_specs(a.cells)

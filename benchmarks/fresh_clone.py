@@ -54,7 +54,8 @@ def run(workdir, figures=None):
     lines.append((time.perf_counter() - t0, f"exit {rc}"))
     if figures:
         Path(figures).mkdir(parents=True, exist_ok=True)
-        for f in [*(clone / "results" / "fpso" / "compare_quick").glob("*.png"), clone / "results" / "fpso" / "compare_quick" / "peaks.csv"]:
+        quick = clone / "results" / "fpso" / "compare_quick"
+        for f in [*quick.glob("*.png"), quick / "peaks.csv"]:
             if f.exists():
                 shutil.copy(f, Path(figures) / f.name)
     return lines, rc

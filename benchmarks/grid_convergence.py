@@ -11,12 +11,12 @@ Two parts, on grids each twice as fine as the last:
     sweep frequencies nearest the peaks and the trough of the production-grid curve and one
     between (benchmarks/flagship_sweep.py's frequencies; runs start on the frequency-domain
     solution and go on until settled, at most 800 s); one result file per run under OUT/runs,
-    resumable (hybrid.sweep);
+    resumable (hybrid.studies.sweep);
   forced: one section (the aft tank) driven by the ship's frequency-domain motion at 18 %,
     0.57 rad/s, without coupling: the roll moment and sway force on the ship and the port wall's
     elevation, which separates the tank's grid error from the coupling's.
 For every quantity, the three finest grids give the observed order, Richardson's estimate of the
-grid-converged value and its uncertainty (hybrid.grid_convergence: the GCI; a range where the
+grid-converged value and its uncertainty (hybrid.analysis.grid_convergence: the GCI; a range where the
 sequence oscillates; nothing where the order is out of range). Where 192 x 136 left the 18 %
 reference undetermined, the held runs go on to 384 x 272 (REFINED). The default grid then
 follows: the coarsest whose error plus the estimate's uncertainty plus an unsettled run's band is
@@ -41,9 +41,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).parent))
 from flagship_sweep import MAX_DURATION, _roll_deg  # noqa: E402
 
-from hybrid.grid_convergence import coarsest_qualifying, grid_errors, margin, richardson  # noqa: E402
-from hybrid.settling import GRID_PEAK_REL, GRID_TROUGH_DEG_PER_M  # noqa: E402
-from hybrid.sweep import RunSpec, SweepError, done, run_sweep  # noqa: E402
+from hybrid.analysis.grid_convergence import coarsest_qualifying, grid_errors, margin, richardson  # noqa: E402
+from hybrid.analysis.settling import GRID_PEAK_REL, GRID_TROUGH_DEG_PER_M  # noqa: E402
+from hybrid.studies.sweep import RunSpec, SweepError, done, run_sweep  # noqa: E402
 
 ROOT = Path(__file__).parents[1]
 # per filling: (rad/s, what the production-grid curve has there); the sweep's frequencies nearest
@@ -54,7 +54,7 @@ POINTS = {0.18: ((0.39, "peak"), (0.45, "trough"), (0.51, "between"), (0.60, "pe
           0.56: ((0.45, "peak"), (0.54, "between"), (0.66, "trough"), (0.81, "peak"))}
 HELD_SUBSTEP = 0.025            # s: the reference runs' sub-step cap (a quarter of the coupling step)
 TIME_CHECK = (((0.56, 0.81), (0.18, 0.60)), (96, 68), (None, 0.05, 0.025, 0.0125))   # points, grid, caps (s)
-PEAK_TOL = GRID_PEAK_REL        # of the converged estimate (hybrid.settling: twice a run's own tolerance)
+PEAK_TOL = GRID_PEAK_REL        # of the converged estimate (hybrid.analysis.settling: twice a run's own tolerance)
 TROUGH_TOL = GRID_TROUGH_DEG_PER_M   # deg/m
 FORCED = (0.18, 0.57, 30)       # filling, rad/s, periods
 # where the three grids up to 192 x 136 did not give an estimate (18 %: observed orders 0.44 and
@@ -71,7 +71,8 @@ def grid(s):
 def point(s):
     fill, omega = (float(v) for v in s.split(":"))
     if not any(fill == f and any(omega == w for w, _ in pts) for f, pts in POINTS.items()):
-        raise argparse.ArgumentTypeError(f"{s} is not a point of the study ({', '.join(f'{f}:{w}' for f, pts in POINTS.items() for w, _ in pts)})")
+        known = ", ".join(f"{f}:{w}" for f, pts in POINTS.items() for w, _ in pts)
+        raise argparse.ArgumentTypeError(f"{s} is not a point of the study ({known})")
     return fill, omega
 
 
@@ -119,9 +120,9 @@ def all_specs(grids, only=None, held_only=False):
 
 
 def forced_path(case_path, cells, out):
-    """(path, provenance) of the forced run's cached result (hybrid.provenance: a changed case,
+    """(path, provenance) of the forced run's cached result (hybrid.studies.provenance: a changed case,
     database or solver makes another file)."""
-    from hybrid.provenance import for_run
+    from hybrid.studies.provenance import for_run
 
     prov = for_run(case_path, {"forced": FORCED, "cells": list(cells)})
     return Path(out) / f"forced_{cells[0]}x{cells[1]}_{prov.key}.json", prov
@@ -139,12 +140,12 @@ def forced_run(case_path, cells, out):
     path, prov = forced_path(case_path, cells, out)
     if path.exists():
         return json.loads(path.read_text())
-    from hybrid.case import load_case
-    from hybrid.rao import harmonic_fit
-    from hybrid.runs import periodic_start
-    from hybrid.setup import Setup
-    from hybrid.ship import ShipState
-    from hybrid.tanks import build_tanks
+    from hybrid.analysis.rao import harmonic_fit
+    from hybrid.input.case import load_case
+    from hybrid.model.setup import Setup
+    from hybrid.model.ship import ShipState
+    from hybrid.model.tanks import build_tanks
+    from hybrid.timedomain.runs import periodic_start
 
     fill, omega, periods = FORCED
     case = load_case(case_path)
@@ -190,7 +191,7 @@ def coupled_table(grids, run_dir, case_path, max_substep=None):
 
 
 def _band(r):
-    """deg/m: how far a run without its answer may be off: its uncertainty (hybrid.settling), or for
+    """deg/m: how far a run without its answer may be off: its uncertainty (hybrid.analysis.settling), or for
     a record made before runs kept one, its last window change times its roll (the whole roll where
     the run was too short to judge); 0 for a run with its answer."""
     if r.settled:
@@ -232,7 +233,7 @@ def summary_table(stored, grids, key, run_dir=None, case_path=None, max_substep=
 
 def default_grid(rows, grids):
     """The coarsest grid that qualifies at every point, peaks, troughs and between
-    (hybrid.grid_convergence.qualifies: its error, the estimate's uncertainty and an unsettled
+    (hybrid.analysis.grid_convergence.qualifies: its error, the estimate's uncertainty and an unsettled
     run's band counted); None where none does or a point has no estimate."""
     return coarsest_qualifying([(kind, vals, bands, est) for _, _, kind, vals, _, bands, est in rows], grids,
                                PEAK_TOL, TROUGH_TOL)
@@ -380,7 +381,7 @@ def summary(rows, grids, chosen, md, held=None, held_grids=None):
 
 
 def plot(png, rows, grids, held=None, held_grids=None):
-    from hybrid.plots import plt
+    from hybrid.figures.plots import plt
 
     fig, axes = plt.subplots(1, len(POINTS), figsize=(4.4 * len(POINTS), 3.6))
     h = np.array([1.0 / g[0] for g in grids])
@@ -409,7 +410,7 @@ def plot(png, rows, grids, held=None, held_grids=None):
     axes[0].set_ylabel("roll RAO (deg/m)")
     fig.suptitle("FPSO VOF sections: roll RAO against the grid; circles: the sub-step as by default (open: not "
                  f"settled); crosses, dashed: held to {HELD_SUBSTEP:g} s; squares: the estimate from the held runs "
-                 "and its uncertainty (hybrid.grid_convergence; none where not determined)", fontsize=8)
+                 "and its uncertainty (hybrid.analysis.grid_convergence; none where not determined)", fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
     print(png)
@@ -447,7 +448,7 @@ def main():
         if a.plot:
             plot(a.plot, rows, grids, held, held_grids)
         if a.summary is not None:           # the same study, judged again: its values kept, its verdict today's
-            from hybrid.case import load_case
+            from hybrid.input.case import load_case
 
             path = Path(a.summary) if a.summary else load_case(a.case).grid_study_path
             kept = ("\n\nAs the study printed itself when its runs were made (the rule before issue 25: its "
@@ -462,8 +463,8 @@ def main():
             g = coarsest_qualifying(mine, grids, PEAK_TOL, TROUGH_TOL)
             print(f"{100 * fill:.0f} %: {'no grid qualifies' if g is None else f'{g[0]} x {g[1]} qualifies'}")
         if a.summary is not None:
-            from hybrid.case import load_case
-            from hybrid.grid_convergence import grid_note, load_study
+            from hybrid.analysis.grid_convergence import grid_note, load_study
+            from hybrid.input.case import load_case
 
             case = load_case(a.case)
             print(grid_note(load_study(path), tuple(case.tank_model.vof_cells)))
@@ -505,7 +506,7 @@ def main():
     if a.plot:
         plot(a.plot, rows, grids, held, held_grids)
     if a.summary is not None:
-        from hybrid.case import load_case
+        from hybrid.input.case import load_case
 
         path = Path(a.summary) if a.summary else load_case(a.case).grid_study_path
         path.write_text(json.dumps(summary(rows, grids, chosen, md, held, held_grids), indent=1) + "\n")

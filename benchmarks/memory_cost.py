@@ -9,7 +9,7 @@ import time
 
 import numpy as np
 
-from hybrid.radiation import COUPLED
+from hybrid.hydro.radiation import COUPLED
 from irf import ConvolutionMemory, StateSpaceMemory
 
 
@@ -54,8 +54,8 @@ def fpso():
     """The same on the FPSO's own kernel, if `hybrid bem cases/fpso.toml` has been run."""
     from pathlib import Path
 
-    from hybrid.case import load_case
-    from hybrid.radiation import build_radiation_model
+    from hybrid.hydro.radiation import build_radiation_model
+    from hybrid.input.case import load_case
     from irf import HydroDatabase
 
     case = load_case(Path(__file__).parents[1] / "cases" / "fpso.toml")

@@ -5,11 +5,11 @@
 exactly so (no other flag), one command after the other, timed; then each curve's roll (its
 rao.csv, in the command's own folder results/fpso/rao_time_vof_fill<F>_h90) at the grid study's
 points against the study's grid-converged estimate (cases/fpso.grid_study.json), in % of the
-largest estimate at that filling (hybrid.grid_convergence.distance_lines), with each run's state.
+largest estimate at that filling (hybrid.analysis.grid_convergence.distance_lines), with each run's state.
 
     python benchmarks/rao_cli.py [--fills 0.18 0.37 0.56]
 
-Runs already in those folders are read back (hybrid.sweep): remove them for a cold measurement.
+Runs already in those folders are read back (hybrid.studies.sweep): remove them for a cold measurement.
 """
 from __future__ import annotations
 
@@ -31,7 +31,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--fills", nargs="+", default=["0.18", "0.37", "0.56"])
     a = p.parse_args(argv)
-    from hybrid.grid_convergence import distance_lines, load_study
+    from hybrid.analysis.grid_convergence import distance_lines, load_study
 
     hybrid = str(Path(sys.executable).with_name("hybrid"))
     study = load_study(CASE.with_name("fpso.grid_study.json"))

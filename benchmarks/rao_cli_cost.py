@@ -30,7 +30,8 @@ def main(argv=None):
     total = 0.0
     for fill in a.fills:
         runs = []
-        for path in sorted((ROOT / "results" / "fpso" / f"rao_time_vof_fill{round(100 * float(fill))}_h90" / "runs").glob("*.h5")):
+        runs = ROOT / "results" / "fpso" / f"rao_time_vof_fill{round(100 * float(fill))}_h90" / "runs"
+        for path in sorted(runs.glob("*.h5")):
             with h5py.File(path, "r") as f:
                 runs.append((float(f.attrs["input_omega_rad_s"]), str(f.attrs["state"]), float(f.attrs["cpu_time_s"]),
                              float(f["t"][-1])))

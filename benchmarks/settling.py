@@ -4,7 +4,7 @@ on the frequency-domain solution) are carried to 3,000 s without stopping, and e
 a run is applied to the record as it stood at every time a run could have stopped:
 
   windows: today's rule before issue 26 (two 5-period windows agree within 1 %, else go on);
-  state:   hybrid.settling.read and stop_at, the rule `hybrid rao` now uses (the forced harmonic fitted
+  state:   hybrid.analysis.settling.read and stop_at, the rule `hybrid rao` now uses (the forced harmonic fitted
            with the record's free sloshing modes, its uncertainty from the fits' scatter, and the
            run's state: settled, beating about a stable mean, or still growing).
 
@@ -24,7 +24,6 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import h5py
-import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
 from record import commit, header  # noqa: E402
@@ -42,9 +41,9 @@ def record_path(out, omega, duration):
 def carry(args):
     """One run carried to `duration` without a stopping rule (tol 0); returns (omega, CPU s)."""
     omega, duration, out = args
-    from hybrid.case import load_case
-    from hybrid.runs import run_regular
-    from hybrid.setup import Setup
+    from hybrid.input.case import load_case
+    from hybrid.model.setup import Setup
+    from hybrid.timedomain.runs import run_regular
 
     path = record_path(out, omega, duration)
     if path.exists():
@@ -75,16 +74,16 @@ def main(argv=None):
         return
     from settling_report import detail, report
 
-    from hybrid.case import load_case
-    from hybrid.runs import duration_limits
-    from hybrid.setup import Setup
+    from hybrid.input.case import load_case
+    from hybrid.model.setup import Setup
+    from hybrid.timedomain.runs import duration_limits
 
     setup = Setup.build(load_case(CASE), fill=FILL, model="vof", vof_cells=CELLS)
     limits = {w: duration_limits(setup, w, 90.0, "periodic")[0] for w in OMEGAS}
     print("\n".join(header("python benchmarks/settling.py " + " ".join(argv if argv is not None else sys.argv[1:]),
                            f"the checkout at {commit()}", "printed by: benchmarks/settling.py")))
     print(f"18 %, 96 x 68, started on the frequency-domain solution; before: the window rule, at most 1,500 s; "
-          f"after: hybrid.settling, limits {', '.join(f'{w:g}: {v:.0f} s' for w, v in limits.items())} "
+          f"after: hybrid.analysis.settling, limits {', '.join(f'{w:g}: {v:.0f} s' for w, v in limits.items())} "
           f"(a beating run later if its beat needs it, at most 1,500 s); CPU pro rata of the {a.duration:.0f} s record's")
     report(a.out, a.duration, cpu, limits)
     print()

@@ -1,5 +1,5 @@
 """The analysis half of benchmarks/settling.py: each rule applied to the stored long records at
-every time a run could have stopped (hybrid.runs.run_regular checks after two windows and then
+every time a run could have stopped (hybrid.timedomain.runs.run_regular checks after two windows and then
 every two windows more)."""
 from __future__ import annotations
 
@@ -9,20 +9,21 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from hybrid.rao import harmonic_fit, responding, window_fits
-from hybrid.settling import read, stop_at
+from hybrid.analysis.rao import harmonic_fit, responding, window_fits
+from hybrid.analysis.settling import read, stop_at
 
 PERIODS = 5          # the case's fit_periods
 OLD_TOL = 0.01
 
 
 def window_change(x_last, x_prev, omega, amplitude, g=9.81, floor=0.05):
-    """The rule before issue 26 (hybrid.rao until then): the largest window-to-window change of a
-    responding DOF, relative to its amplitude or, if larger, to `floor` of the wave's own scale: the amplitude for translations, the deep-water wave
-    slope k a = omega^2 a / g for rotations. Without the floor a DOF the wave hardly moves never
-    settles to 1 % of itself: in beam seas the FPSO's yaw (2-4 % of the roll, 0.02 k a, driven
-    by the difference between its two tanks) kept changing 13-200 % window to window, and held
-    runs whose roll had settled to 0.2 % to their maximum duration."""
+    """The rule before issue 26 (hybrid.analysis.rao until then): the largest window-to-window change of a
+    responding DOF, relative to its amplitude or, if larger, to `floor` of the wave's own scale: the
+    amplitude for translations, the deep-water wave slope k a = omega^2 a / g for rotations. Without
+    the floor a DOF the wave hardly moves never settles to 1 % of itself: in beam seas the FPSO's
+    yaw (2-4 % of the roll, 0.02 k a, driven by the difference between its two tanks) kept
+    changing 13-200 % window to window, and held runs whose roll had settled to 0.2 % to their
+    maximum duration."""
     k = omega**2 / g
     scale = np.array([amplitude] * 3 + [k * amplitude] * 3)
     mask = responding(x_last)
@@ -83,8 +84,8 @@ def emulate_old(t, x, omega, a, cap=1500.0):
 
 
 def emulate_new(t, x, omega, a, limit, cap=1500.0):
-    """Where hybrid.runs.run_regular now stops (the answer within the tolerance, else its limit,
-    later for a beating run whose beat needs it: hybrid.settling.stop_at) and its Reading:
+    """Where hybrid.timedomain.runs.run_regular now stops (the answer within the tolerance, else its limit,
+    later for a beating run whose beat needs it: hybrid.analysis.settling.stop_at) and its Reading:
     (stop s, Reading)."""
     step = 2 * PERIODS * 2 * math.pi / omega
     ts = min(step, limit)
@@ -97,7 +98,7 @@ def emulate_new(t, x, omega, a, limit, cap=1500.0):
 
 
 def report(out, duration, cpu=None, limits=None):
-    """The table of issue 26's point 2; limits: {omega: s} of hybrid.runs.duration_limits."""
+    """The table of issue 26's point 2; limits: {omega: s} of hybrid.timedomain.runs.duration_limits."""
     print(f"{'omega':>6s} | {'3,000 s: state, roll deg/m':38s} | {'before: stop s, settled, roll, off':36s} | "
           f"{'after: stop s, state, roll +- 95 %, off':48s} | CPU s before, after")
     rows = []

@@ -76,7 +76,8 @@ def main(argv=None):
     after = load("vof2d", ROOT)
     before = load("vof2d_before", a.before.resolve())
     print("\n".join(header("python benchmarks/step_ab.py " + " ".join(argv if argv is not None else sys.argv[1:]),
-                           f"the checkout at {commit()} against {commit(a.before.resolve())}", "printed by: benchmarks/step_ab.py")))
+                           f"the checkout at {commit()} against {commit(a.before.resolve())}",
+                           "printed by: benchmarks/step_ab.py")))
     print(f"FPSO tank section, 37 % fill, roll 2 deg at 0.6 rad/s, alternate coupling steps of 0.1 s, CPU after {START:g} s")
     for g in a.grids:
         cells = tuple(int(v) for v in g.lower().split("x"))

@@ -2,10 +2,10 @@
 
 Beam seas, 1 m waves at 0.58 rad/s (the TD VOF roll peak at 18 % is at 0.585 rad/s, docs/
 validation.md), both tanks as VOF sections on 48 x 34, 96 x 68 and 192 x 136 cells, each run
-started on the linear periodic solution and extended until its roll settles (hybrid.runs). Per
+started on the linear periodic solution and extended until its roll settles (hybrid.timedomain.runs). Per
 probe of cases/fpso.toml (the port wall's foot p1, 3 m up p2, the still level p3, 11.93 m p4): the
 largest sub-step pressure over the last 5 periods, the mean of those 5 periods' crests, and the
-Richardson estimate of the crest with its uncertainty (hybrid.grid_convergence). A finished grid
+Richardson estimate of the crest with its uncertainty (hybrid.analysis.grid_convergence). A finished grid
 is read back from OUT when the case and the parameters are the same (its provenance key).
 
     python benchmarks/wall_pressure_grid.py [--out results/wall_pressure] [--grids 48 96 192]
@@ -26,10 +26,10 @@ OMEGA, FILL, PERIODS = 0.58, 0.18, 5
 
 
 def one_grid(n, out):
-    from hybrid.case import load_case
-    from hybrid.provenance import for_run
-    from hybrid.runs import run_regular
-    from hybrid.setup import Setup
+    from hybrid.input.case import load_case
+    from hybrid.model.setup import Setup
+    from hybrid.studies.provenance import for_run
+    from hybrid.timedomain.runs import run_regular
 
     cells = (n, round(n * 34 / 48))
     params = {"omega": OMEGA, "fill": FILL, "cells": list(cells), "start": "periodic", "periods": PERIODS}
@@ -56,7 +56,7 @@ def one_grid(n, out):
 
 
 def main():
-    from hybrid.grid_convergence import richardson
+    from hybrid.analysis.grid_convergence import richardson
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(ROOT / "results" / "wall_pressure"))
@@ -82,7 +82,8 @@ def main():
                 print(f"  {p}: {c:.2f}, {m:.2f}, {f:.2f} -> not determined (observed order {est.order:.2f}): refine")
                 continue
             print(f"  {p}: {c:.2f}, {m:.2f}, {f:.2f} -> {est.extrapolated:.2f} +- {est.uncertainty:.2f} "
-                  f"({est.kind}, observed order {est.order:.2f}); finest grid {100 * (f - est.extrapolated) / est.extrapolated:+.1f} % from it")
+                  f"({est.kind}, observed order {est.order:.2f}); finest grid "
+                  f"{100 * (f - est.extrapolated) / est.extrapolated:+.1f} % from it")
 
 
 if __name__ == "__main__":

@@ -13,8 +13,7 @@ import numpy as np
 
 from hybrid.cli import main as hybrid
 from hybrid.collision import load_collision_case, run_collision
-from hybrid.collision.report import (load_result, plot_energy_ratio, plot_pair, result_file, table_rows,
-                                     wet_to_dry)
+from hybrid.collision.report import load_result, plot_energy_ratio, plot_pair, result_file, table_rows, wet_to_dry
 from hybrid.collision.sloshing import graham_rodriguez
 
 HERE = Path(__file__).parent

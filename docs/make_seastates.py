@@ -12,7 +12,7 @@ finished realisations back):
      `hybrid sea cases/fpso.toml --hs 4 --tp 12 --tank vof --fill 0.18 --seeds 10 --duration 10800
      --jobs 2 --out results/seastates/hs4_vof_fill18_10x3h` makes the same runs), at the others
      --vof-seeds seeds of --vof-duration s;
-  3. the design wave (hybrid.design_wave) for each filling's linear roll MPM, through linear and
+  3. the design wave (hybrid.timedomain.design_wave) for each filling's linear roll MPM, through linear and
      VOF tanks.
 Every figure on the page is printed by this script from those runs.
 """
@@ -38,7 +38,7 @@ MODELS = (("rigid", "frozen"), ("linear", "linear"), ("vof", "VOF 96 x 68"))
 
 
 def sea_run(setup, sea, out, seeds, duration, jobs):
-    from hybrid.sea import run_sea_state
+    from hybrid.studies.sea import run_sea_state
 
     t0 = time.perf_counter()
     records, rows, left, impacts, spectra, specs, results, wall = run_sea_state(
@@ -49,7 +49,7 @@ def sea_run(setup, sea, out, seeds, duration, jobs):
 
 
 def fmt_iv(v, lo, hi, spec=".3f"):
-    from hybrid.sea import interval_text
+    from hybrid.studies.sea import interval_text
 
     return interval_text(v, lo, hi, spec) if math.isfinite(v) else "n/a"
 
@@ -74,8 +74,8 @@ def stats_table(runs, quantities):
 def plot_models(path, runs):
     """Roll std and 3-hour MPM (Rayleigh and Gumbel routes) per filling, frozen / linear / VOF, with
     their 95 % intervals."""
-    from hybrid.plots import plt
-    from hybrid.sea_plots import finish
+    from hybrid.figures.plots import plt
+    from hybrid.figures.sea_plots import finish
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     for k, (model, label) in enumerate(MODELS):
@@ -112,11 +112,11 @@ def main(argv=None):
     if args.smoke:
         FIG = RESULTS / "figures"
 
-    from hybrid.case import load_case
-    from hybrid.design_wave import run_design_wave
-    from hybrid.sea_plots import plot_exceedance, plot_gumbel, plot_spectra
-    from hybrid.seastate import SeaState
-    from hybrid.setup import Setup
+    from hybrid.figures.sea_plots import plot_exceedance, plot_gumbel, plot_spectra
+    from hybrid.input.case import load_case
+    from hybrid.model.seastate import SeaState
+    from hybrid.model.setup import Setup
+    from hybrid.timedomain.design_wave import run_design_wave
 
     FIG.mkdir(parents=True, exist_ok=True)
     case = load_case(CASE)
@@ -224,8 +224,8 @@ def main(argv=None):
                    f"{10 * per / 2 / 60:.0f} minutes of two cores (from its {run['seeds']} of {run['duration']:.0f} s)."]
     for fill in FILLS:
         if (fill, "vof") in runs and runs[fill, "vof"]["impacts"]:
-            md += ["", f"Impacts, VOF {round(100 * fill)} % (threshold per probe: hybrid.impacts):", ""]
-            from hybrid.sea import impact_line
+            md += ["", f"Impacts, VOF {round(100 * fill)} % (threshold per probe: hybrid.analysis.impacts):", ""]
+            from hybrid.studies.sea import impact_line
 
             md += [f"- {impact_line(r)}" for r in runs[fill, "vof"]["impacts"]]
     for fill in FILLS:
@@ -238,7 +238,7 @@ def main(argv=None):
     md += ["", f"![frozen, linear and VOF tanks](figures/seastates/{png.name})"]
     for fill in FILLS:
         if (fill, "vof") in runs and runs[fill, "vof"]["impacts"]:
-            from hybrid.sea_plots import plot_impacts
+            from hybrid.figures.sea_plots import plot_impacts
 
             png = plot_impacts(FIG / f"hs4_vof{round(100 * fill)}_impacts.png", runs[fill, "vof"]["impacts"],
                                f"Hs 4 m, Tp 12 s, VOF {round(100 * fill)} %: impacts per hour")
@@ -251,7 +251,7 @@ def main(argv=None):
     # 3. the design wave
     md += ["## The extreme through a design wave", "",
            "The most likely wave to give each filling's linear 3-hour roll MPM (the Rayleigh route of the linear "
-           "tanks' row above), `hybrid.design_wave`: run through linear tanks it must give that MPM back; "
+           "tanks' row above), `hybrid.timedomain.design_wave`: run through linear tanks it must give that MPM back; "
            "through VOF sections it shows what their nonlinearity does to that extreme.", "",
            "| filling | target (linear MPM, deg) | linear tanks, TD | VOF 96 x 68, TD | VOF 3-h MPM (Rayleigh) | "
            "design wave / VOF MPM | design wave's CPU-s (VOF) |", "|---|---|---|---|---|---|---|"]

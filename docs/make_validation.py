@@ -27,8 +27,8 @@ FIG = DOCS / "figures"
 
 
 def radiation_section(case, db):
-    from hybrid.plots import plot_radiation
-    from hybrid.radiation import build_radiation_model
+    from hybrid.figures.plots import plot_radiation
+    from hybrid.hydro.radiation import build_radiation_model
 
     model = build_radiation_model(db, correction="kim", t_max=case.irf.t_max, dt=case.irf.dt)
     plot_radiation(FIG / "irf.png", db, model)
@@ -49,11 +49,11 @@ def radiation_section(case, db):
 
 
 def vof_section():
+    import matplotlib.pyplot as plt
+
     from vof2d import Tank, TankMotion
     from vof2d.checks import forced_response
     from vof2d.linear import roll_moment, roll_response, sway_response
-
-    import matplotlib.pyplot as plt
 
     L, H, h, n = 1.0, 0.7, 0.35, 50
     k = math.pi / L
@@ -92,7 +92,8 @@ def vof_section():
         eta, force, w = forced_response(n, ratio, lambda a, b, c: TankMotion(a_origin=(c, 0.0)), 0.002)
         lin = sway_response(L, h, 0.002, w, rigid_mass=1000.0 * L * h + 1.0 * L * (H - h))
         out.append(f"- Forced sway 2 mm at {ratio} w1: wall elevation {100 * (abs(eta) / abs(lin['eta_left']) - 1):+.1f} % "
-                   f"/ {np.degrees(np.angle(eta / lin['eta_left'])):+.1f} deg, force {100 * (abs(force) / abs(lin['force']) - 1):+.2f} % "
+                   f"/ {np.degrees(np.angle(eta / lin['eta_left'])):+.1f} deg, "
+                   f"force {100 * (abs(force) / abs(lin['force']) - 1):+.2f} % "
                    f"/ {np.degrees(np.angle(force / lin['force'])):+.1f} deg against the linear modal solution.")
     yc = 0.2
     for ratio in (0.6,):
@@ -107,9 +108,9 @@ def vof_section():
 
 
 def td_fd_section(case):
-    from hybrid.plots import plot_raos
-    from hybrid.runs import run_regular
-    from hybrid.setup import Setup, frequency_domain
+    from hybrid.figures.plots import plot_raos
+    from hybrid.model.setup import Setup, frequency_domain
+    from hybrid.timedomain.runs import run_regular
 
     W = np.array([0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 1.0, 1.2])
     fine = np.linspace(0.3, 1.2, 181)
@@ -135,8 +136,8 @@ def amplitude_section(case, jobs, cells=(24, 17)):
     """The VOF tanks' roll RAO near the 18 % tank resonance at 0.25, 1 and 2 m waves."""
     import matplotlib.pyplot as plt
 
-    from hybrid.setup import Setup, frequency_domain
-    from hybrid.sweep import RunSpec, run_sweep
+    from hybrid.model.setup import Setup, frequency_domain
+    from hybrid.studies.sweep import RunSpec, run_sweep
 
     ws = (0.40, 0.44, 0.48, 0.51, 0.55, 0.58, 0.62)
     amps = (0.25, 1.0, 2.0)
@@ -170,7 +171,7 @@ def amplitude_section(case, jobs, cells=(24, 17)):
 
 def grid_study_section(case):
     """The grid study's tables as benchmarks/grid_convergence.py printed them, and its choice."""
-    from hybrid.grid_convergence import load_study
+    from hybrid.analysis.grid_convergence import load_study
 
     study = load_study(case.grid_study_path)
     if study is None:
@@ -210,14 +211,15 @@ def main():
     sys.path.insert(0, str(ROOT))
     sys.path.insert(0, str(ROOT / "benchmarks"))
     if a.grid_study_only:
-        from hybrid.case import load_case
+        from hybrid.input.case import load_case
 
         refresh_grid_study(load_case(ROOT / "cases" / "fpso.toml"))
         return
     from record import commit
-    from hybrid.bem import bem_database
-    from hybrid.case import load_case
-    from hybrid.compare import QUICK, WAYS, compare
+
+    from hybrid.hydro.bem import bem_database
+    from hybrid.input.case import load_case
+    from hybrid.studies.compare import QUICK, WAYS, compare
 
     FIG.mkdir(parents=True, exist_ok=True)
     case = load_case(ROOT / "cases" / "fpso.toml")
@@ -241,7 +243,7 @@ def main():
                 pk = "; ".join(f"{r[5]:.3f}: {r[6]:.3f}{'' if r[7] else '*'}" for r in sel if r[4] == "peak") or "-"
                 tr = "; ".join(f"{r[5]:.3f}: {r[6]:.3f}{'' if r[7] else '*'}" for r in sel if r[4] == "trough") or "-"
                 peak_lines.append(f"| {seas} | {100 * fill:.0f} % | {way} | {pk} | {tr} |")
-    from hybrid.tanks import build_tanks
+    from hybrid.model.tanks import build_tanks
 
     table_one = ["| filling | transverse | longitudinal, front (fore, 56.62 m) | longitudinal, rear (aft, 49.68 m) | seed 002 |",
                  "|---:|---:|---:|---:|---|"]
@@ -252,7 +254,8 @@ def main():
                          f"{aft.natural_frequencies[1]:.3f} | {seed[fill]} |")
     amp_lines = amplitude_section(case, a.jobs)
     text = (DOCS / "validation_template.md").read_text()
-    for key, lines in (("AMPLITUDE", amp_lines), ("RADIATION", rad_lines), ("VOF", vof_lines), ("TDFD", tdfd_lines), ("PEAKS", peak_lines),
+    for key, lines in (("AMPLITUDE", amp_lines), ("RADIATION", rad_lines), ("VOF", vof_lines), ("TDFD", tdfd_lines),
+                       ("PEAKS", peak_lines),
                        ("TABLE_ONE", table_one)):
         text = text.replace("{{" + key + "}}", "\n".join(lines))
     cells = (None if a.full else QUICK["cells"]) or case.tank_model.vof_cells

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .case import TANK_MODELS
-from .checks import InputError, as_quantity, complaint
-from .failures import EXIT_CODES
+from hybrid.input.case import TANK_MODELS
+from hybrid.input.limits import InputError, as_quantity, complaint
+from hybrid.studies.failures import EXIT_CODES
 
 
 class _Parser(argparse.ArgumentParser):
@@ -21,7 +21,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def number(quantity):
-    """An argparse type: a number within the limits of hybrid.checks.QUANTITIES[quantity]."""
+    """An argparse type: a number within the limits of hybrid.input.limits.QUANTITIES[quantity]."""
     def parse(text):
         try:
             v = float(text)
@@ -76,7 +76,8 @@ def build_parser():
         q.add_argument("--fill-fraction", "--fill", dest="fill", type=number("fill"),
                        help="filling, a fraction of the tank height (default: the case's first)")
         q.add_argument("--tank", choices=TANK_MODELS, help="tank model (default: the case's)")
-        q.add_argument("--heading", type=number("heading_deg"), default=90.0, help="deg, direction waves travel to: 90 beam, 180 head")
+        q.add_argument("--heading", type=number("heading_deg"), default=90.0,
+                       help="deg, direction waves travel to: 90 beam, 180 head")
         q.add_argument("--amplitude", type=number("amplitude"), help="wave amplitude, m (default: the case's)")
         q.add_argument("--roll-damping-ratio", "--gamma", dest="roll_damping_ratio", type=number("roll_damping_ratio"),
                        help="roll damping ratio, a fraction of critical (default: the case's)")
@@ -128,7 +129,8 @@ def build_parser():
                    metavar="F", help="fillings, fractions of the tank height (--fill 0.18 0.37, or the flag "
                                      "repeated; default the case's)")
     c.add_argument("--quick", action="store_true",
-                   help="11 beam and 6 head frequencies; VOF (the case's grid) at the grid study's points and 0.6 rad/s head; no multisine")
+                   help="11 beam and 6 head frequencies; VOF (the case's grid) at the grid study's points and 0.6 rad/s "
+                        "head; no multisine")
     c.add_argument("--seas", "--heading", dest="seas", action="extend", nargs="+", type=seas, metavar="SEAS",
                    help="beam (or 90) and/or head (or 180): --seas beam head, or the flag repeated; default both")
     c.add_argument("--amplitude", type=number("amplitude"), help="wave amplitude of the time-domain runs, m")
@@ -179,7 +181,8 @@ def build_parser():
                    help="the striking ship's tanks in the wet tests (dry tests always carry fixed masses)")
     x.add_argument("--test", action="append", help="test name (repeatable; default all)")
     x.add_argument("--duration", type=number("duration"), help="s simulated from first contact (default the case's)")
-    x.add_argument("--decrement", type=number("log_decrement"), nargs="+", help="log decrements for a sensitivity run of E_D (linear)")
+    x.add_argument("--decrement", type=number("log_decrement"), nargs="+",
+                   help="log decrements for a sensitivity run of E_D (linear)")
     x.add_argument("--fit-decrement", action="store_true",
                    help="measure each wet tank's sloshing decrement on a VOF section and fit delta(h_w/l_T, u0)")
     x.add_argument("--pair", help="wet test whose force figure to draw with its dry twin (default the first)")
@@ -191,7 +194,7 @@ def build_parser():
 
 def start_for(model, start=None):
     """How a time-domain run starts when not told: VOF sections on the frequency-domain solution
-    (hybrid.runs.periodic_start; the way compare and the benchmarks run them), the rest from rest."""
+    (hybrid.timedomain.runs.periodic_start; the way compare and the benchmarks run them), the rest from rest."""
     return start or ("periodic" if model == "vof" else "rest")
 
 
@@ -249,8 +252,8 @@ def writable(d, flag="--out"):
 
 
 def omega_grid(text, db):
-    """START:STOP:N (rad/s) inside the database's frequencies (hybrid.coefficients.within_database)."""
-    from .coefficients import FrequencyRangeError, within_database
+    """START:STOP:N (rad/s) inside the database's frequencies (hybrid.hydro.coefficients.within_database)."""
+    from hybrid.hydro.coefficients import FrequencyRangeError, within_database
 
     try:
         start, stop, n = text.split(":")

@@ -5,11 +5,10 @@ import math
 import sys
 from pathlib import Path
 
-
-from .arguments import build_parser, omega_grid, refuse_ignored, start_for, writable
-from .case import CaseError, load_case
-from .checks import InputError
-from .failures import failure
+from hybrid.arguments import build_parser, omega_grid, refuse_ignored, start_for, writable
+from hybrid.input.case import CaseError, load_case
+from hybrid.input.limits import InputError
+from hybrid.studies.failures import failure
 
 
 class Interrupted(Exception):
@@ -21,7 +20,7 @@ def _out_dir(case, out):
 
 
 def cmd_bem(args):
-    from .bem import bem_database, bem_summary
+    from hybrid.hydro.bem import bem_database, bem_summary
 
     case = load_case(args.case)
     db, path, computed = bem_database(case, force=args.force, progress=not args.quiet)
@@ -30,8 +29,8 @@ def cmd_bem(args):
 
 
 def cmd_irf(args):
-    from .bem import bem_database
-    from .radiation import build_radiation_model, save_radiation_model, summary_lines
+    from hybrid.hydro.bem import bem_database
+    from hybrid.hydro.radiation import build_radiation_model, save_radiation_model, summary_lines
 
     case = load_case(args.case)
     out = _out_dir(case, args.out)           # before the work: a folder that cannot be written fails now
@@ -49,9 +48,8 @@ def cmd_irf(args):
 
 
 def cmd_tank(args):
+    from hybrid.timedomain.tankrun import load_tank_case, plot_tank_run, run_tank
     from vof2d import TankError
-
-    from .tankrun import load_tank_case, plot_tank_run, run_tank
 
     spec = load_tank_case(args.tank)
     out = Path(args.out) if args.out else Path("results") / "tank" / (Path(args.tank).stem + ".h5")
@@ -81,7 +79,7 @@ def cmd_tank(args):
 
 
 def _setup(args, case):
-    from .setup import Setup
+    from hybrid.model.setup import Setup
 
     return Setup.build(case, args.fill, args.tank, tank_damping_ratio=getattr(args, "tank_damping_ratio", None),
                        roll_damping_ratio=getattr(args, "roll_damping_ratio", None),
@@ -91,7 +89,7 @@ def _setup(args, case):
 
 def _run_path(args, case, spec):
     """Where `hybrid run` writes: --out as given (a folder: the default name inside it), else
-    results/CASE/run_<the run's key>.h5, a name no other run has (hybrid.sweep.RunSpec.key)."""
+    results/CASE/run_<the run's key>.h5, a name no other run has (hybrid.studies.sweep.RunSpec.key)."""
     name = f"run_{spec.key}.h5"
     if args.out is None:
         return _out_dir(case, None) / name
@@ -100,10 +98,10 @@ def _run_path(args, case, spec):
 
 
 def cmd_run(args):
-    from .runs import duration_limits, run_regular
-    from .setup import filling, plane_for_heading
-    from .simulate import refuse_overwrite
-    from .sweep import RunSpec
+    from hybrid.model.setup import filling, plane_for_heading
+    from hybrid.studies.sweep import RunSpec
+    from hybrid.timedomain.runs import duration_limits, run_regular
+    from hybrid.timedomain.simulate import refuse_overwrite
 
     case = load_case(args.case)
     model = _model(args, case)
@@ -153,7 +151,7 @@ def cmd_run(args):
     print("\n".join(res.summary_lines()))
     thresholds = [spec.impact_threshold_Pa for spec in case.tanks for _ in spec.pressure_probes]
     print("\n".join(res.pressure_lines(thresholds if res.pressures else None)))
-    from .pictures import write_run_pictures
+    from hybrid.figures.pictures import write_run_pictures
 
     for p in write_run_pictures(out, res, f"{case.name}, omega {args.omega:g} rad/s", plot=args.plot,
                                 animate=args.animate, snapshots=args.snapshots):
@@ -175,8 +173,8 @@ def _model(args, case):
 
 
 def cmd_rao(args):
-    from .curves import rao_curve, write_curve
-    from .sweep import exact
+    from hybrid.studies.curves import rao_curve, write_curve
+    from hybrid.studies.sweep import exact
 
     case = load_case(args.case)
     refuse_ignored(args, _model(args, case))     # before the BEM: a flag it would not use is refused now
@@ -209,7 +207,7 @@ def cmd_rao(args):
 
 
 def cmd_tanks(args):
-    from .tanks.linear import sloshing_summary
+    from hybrid.model.tanks.linear import sloshing_summary
 
     case = load_case(args.case)
     if not case.tanks:
@@ -228,7 +226,7 @@ def cmd_tanks(args):
 
 
 def cmd_compare(args):
-    from .compare import compare, grid_study_line, table_lines
+    from hybrid.studies.compare import compare, grid_study_line, table_lines
 
     case = load_case(args.case)
     folder = ("compare_quick" if args.quick else "compare") + ("" if args.amplitude is None else f"_a{args.amplitude:g}")
@@ -249,12 +247,18 @@ def cmd_compare(args):
 
 
 def cmd_sea(args):
-    from .sea import impact_line, run_sea_state, sea_state_of, table_lines, write_impacts, write_statistics
-    from .sea_plots import (plot_exceedance, plot_gumbel, plot_impacts, plot_mpm_vs_seeds, plot_return_level,
-                            plot_spectra)
-    from .seastate import components_for, start_up
-    from .setup import plane_for_heading
-    from .sweep import exact
+    from hybrid.figures.sea_plots import (
+        plot_exceedance,
+        plot_gumbel,
+        plot_impacts,
+        plot_mpm_vs_seeds,
+        plot_return_level,
+        plot_spectra,
+    )
+    from hybrid.model.seastate import components_for, start_up
+    from hybrid.model.setup import plane_for_heading
+    from hybrid.studies.sea import impact_line, run_sea_state, sea_state_of, table_lines, write_impacts, write_statistics
+    from hybrid.studies.sweep import exact
 
     case = load_case(args.case)
     model = _model(args, case)
@@ -311,10 +315,10 @@ def cmd_sea(args):
 def cmd_collide(args):
     from tqdm import tqdm
 
-    from .collision import load_collision_case
-    from .collision.case import dry_twin
-    from .collision.report import format_table, table_rows, wet_to_dry, write_table
-    from .collision.sweep import CollisionSet
+    from hybrid.collision import load_collision_case
+    from hybrid.collision.case import dry_twin
+    from hybrid.collision.report import format_table, table_rows, wet_to_dry, write_table
+    from hybrid.collision.sweep import CollisionSet
 
     case = load_collision_case(args.case)
     tests = [case.test(n) for n in args.test] if args.test else list(case.tests)
@@ -322,8 +326,10 @@ def cmd_collide(args):
         twin = dry_twin(args.pair)
         if args.pair not in {t.name for t in tests} or not case.test(args.pair).wet or twin not in {
                 t.name for t in case.tests}:
+            names = {u.name for u in case.tests}
+            pairs = ", ".join(t.name for t in tests if t.wet and dry_twin(t.name) in names)
             raise InputError(f"--pair {args.pair}: give a wet test that runs here and has a dry twin in the case "
-                             f"({', '.join(t.name for t in tests if t.wet and dry_twin(t.name) in {u.name for u in case.tests})})")
+                             f"({pairs})")
     bar = None if args.quiet else (lambda t: tqdm(desc=f"{t.name} vof steps", unit="step", leave=False))
     cs = CollisionSet(case, tests, args.tank, writable(Path(args.out) if args.out else Path("results") / case.name),
                       args.duration, bar)

@@ -82,7 +82,7 @@ def tail_kernel_shape(n, z):
     slowly varying in z: it is evaluated (mpmath) on a logarithmic grid and interpolated,
     so the cost does not grow with the number of times.
     """
-    from scipy.interpolate import CubicSpline      # here: scipy.interpolate is 0.4 s of an import
+    from scipy.interpolate import CubicSpline  # here: scipy.interpolate is 0.4 s of an import
     from scipy.special import sici
 
     z = np.asarray(z, dtype=float)

@@ -1,7 +1,7 @@
 """Small bodies solved by Capytaine for the reader and front-end tests (a few seconds each)."""
 import numpy as np
 
-from hybrid.hull import StadiumHull
+from hybrid.hydro.hull import StadiumHull
 
 SMALL_BARGE = StadiumHull(length=24.0, beam=8.0, draught=3.0, bilge_radius=1.0)
 
@@ -34,7 +34,7 @@ def coarse_fpso_case(folder):
     for tests of the time-domain machinery, not its production coefficients."""
     from pathlib import Path
 
-    from hybrid.case import load_case
+    from hybrid.input.case import load_case
 
     text = (Path(__file__).parents[1] / "cases" / "fpso.toml").read_text()
     for old, new in (("panel_size = 3.4", "panel_size = 8.0"), ("stop = 1.8 ", "stop = 1.2 "),

@@ -1,5 +1,5 @@
 """Nothing silently wrong (issue 16): every impossible input is refused with one line on stderr
-that names the input, and a documented exit code (hybrid.failures.EXIT_CODES); nothing is
+that names the input, and a documented exit code (hybrid.studies.failures.EXIT_CODES); nothing is
 computed first. One parametrised test per family: tank files, ship cases, flags, what is given
 as the case or the database, output paths."""
 import re
@@ -159,8 +159,8 @@ def test_a_damaged_database_is_recomputed_with_a_warning(coarse_fpso, tmp_path, 
 
     import numpy as np
 
-    from hybrid.bem import bem_database
-    from hybrid.case import load_case
+    from hybrid.hydro.bem import bem_database
+    from hybrid.input.case import load_case
 
     case, db = coarse_fpso
     shutil.copy(case.path, tmp_path / case.path.name)
@@ -173,17 +173,17 @@ def test_a_damaged_database_is_recomputed_with_a_warning(coarse_fpso, tmp_path, 
 
 
 def test_a_vof_grid_too_large_to_allocate_is_refused_before_any_array():
-    from hybrid.case import load_case
-    from hybrid.checks import InputError
-    from hybrid.tanks import build_tanks
+    from hybrid.input.case import load_case
+    from hybrid.input.limits import InputError
+    from hybrid.model.tanks import build_tanks
 
     with pytest.raises(InputError, match=r"vof_cells \[100000, 100000\].*more than this 2D solver takes"):
         build_tanks(load_case(FPSO), 0.18, "vof", cells=(100000, 100000))
 
 
 def test_a_sweep_whose_runs_all_fail_ends_in_one_line(tmp_path):
-    from hybrid.failures import failure
-    from hybrid.sweep import RunSpec, SweepError
+    from hybrid.studies.failures import failure
+    from hybrid.studies.sweep import RunSpec, SweepError
 
     failed = {RunSpec(w, "linear", 0.18): "ValueError: something\nover two lines" for w in (0.4, 0.5)}
     code, line = failure(SweepError(failed, 2, tmp_path))
@@ -195,10 +195,10 @@ def test_a_ship_that_capsizes_is_refused(coarse_fpso, tmp_path, capsys, monkeypa
     """KG 35 m on the FPSO (KM about 31 m): refused in one line that names KG when the case is read,
     before any BEM (its hydrostatic bound needs none), instead of integrating a capsize. KG 31.5 m
     passes the bound (KB <= 0.6 T) and is caught by the BEM's C44 < 0 instead."""
-    import hybrid.bem
+    import hybrid.hydro.bem
 
     case, _ = coarse_fpso
-    monkeypatch.setattr(hybrid.bem, "run_bem", lambda *a, **k: pytest.fail("the BEM ran for a hull that capsizes"))
+    monkeypatch.setattr(hybrid.hydro.bem, "run_bem", lambda *a, **k: pytest.fail("the BEM ran for a hull that capsizes"))
     p = _edited(case.path, tmp_path, r"^KG = 12.85", "KG = 35.0", "capsized.toml")
     assert main(["run", str(p), "--omega", "0.5", "--tank", "none", "--quiet", "--out", str(tmp_path / "r.h5")]) == 2
     line = one_error_line(capsys)

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from hybrid.case import CaseError, load_case
+from hybrid.input.case import CaseError, load_case
 
 FPSO = Path(__file__).parents[1] / "cases" / "fpso.toml"
 

@@ -105,8 +105,8 @@ def test_bem_leaves_no_influence_matrices_cached(barge_run):
     for the FPSO); the front end clears it after each frequency."""
     from capytaine.tools.block_circulant_matrices import NestedBlockCirculantMatrix
 
-    from hybrid.bem import run_bem
-    from hybrid.case import load_case
+    from hybrid.hydro.bem import run_bem
+    from hybrid.input.case import load_case
 
     _, case = barge_run
     run_bem(load_case(case), progress=False)
@@ -116,8 +116,9 @@ def test_bem_leaves_no_influence_matrices_cached(barge_run):
 def test_mesh_file_hull_with_symmetries(tmp_path):
     """A WAMIT .gdf quarter mesh (ISX = ISY = 1) as the hull: same body as the parametric one."""
     from bodies import SMALL_BARGE
-    from hybrid.bem import build_body
-    from hybrid.case import load_case
+
+    from hybrid.hydro.bem import build_body
+    from hybrid.input.case import load_case
 
     hv, hf, _, _ = SMALL_BARGE.quarter_arrays(1.3)
     panels = hv[hf].reshape(-1, 3)

@@ -90,7 +90,7 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     """The four curves per filling and seas (and in beam seas the fifth, one multisine VOF run on
     0.40 ... 0.80 rad/s), the CSV of all of them and the peak table; the time-domain linear points
     lie on the frequency-domain linear curve, the multisine VOF curve on the regular VOF points."""
-    from hybrid.compare import compare
+    from hybrid.studies.compare import compare
 
     case, _ = coarse_fpso
     grid = {"beam": [0.45, 0.6], "head": [0.5], "cells": (24, 17), "multisine": {"beam": (0.05, 0.40, 0.80)}}
@@ -193,9 +193,9 @@ def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path
     pressures and the frames (the Python API)."""
     from PIL import Image
 
-    from hybrid.case import load_case
-    from hybrid.runs import run_regular
-    from hybrid.setup import Setup
+    from hybrid.input.case import load_case
+    from hybrid.model.setup import Setup
+    from hybrid.timedomain.runs import run_regular
 
     case, _ = coarse_fpso
     text = case.path.read_text().replace("vof_cells = [96, 68]", "vof_cells = [24, 17]").replace(

@@ -6,11 +6,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hybrid.case import CaseError
 from hybrid.cli import main
 from hybrid.collision import load_collision_case, minorsky_ratio, run_collision
 from hybrid.collision.sloshing import damping_ratio, graham_rodriguez
-from hybrid.tanks.linear import SloshPlane
+from hybrid.input.case import CaseError
+from hybrid.model.tanks.linear import SloshPlane
 
 CASE = Path(__file__).parent.parent / "cases" / "tabri_collision.toml"
 

@@ -4,9 +4,9 @@ from pathlib import Path
 
 import pytest
 
-from hybrid.case import CaseError
 from hybrid.cli import main
 from hybrid.collision import load_collision_case
+from hybrid.input.case import CaseError
 
 CASE = Path(__file__).parents[1] / "cases" / "tabri_collision.toml"
 

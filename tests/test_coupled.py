@@ -5,13 +5,13 @@ import math
 import numpy as np
 import pytest
 
-from hybrid.rao import window_fits
-from hybrid.runs import run_regular
-from hybrid.setup import Setup, frequency_domain
-from hybrid.ship import Ship
-from hybrid.simulate import CoupledRun
-from hybrid.tanks import TankGeometry
-from hybrid.waves import RegularWave
+from hybrid.analysis.rao import window_fits
+from hybrid.model.setup import Setup, frequency_domain
+from hybrid.model.ship import Ship
+from hybrid.model.tanks import TankGeometry
+from hybrid.model.waves import RegularWave
+from hybrid.timedomain.runs import run_regular
+from hybrid.timedomain.simulate import CoupledRun
 
 OMEGAS = np.array([0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 1.0, 1.2])
 BEAM = (1, 2, 3)                       # sway, heave, roll
@@ -105,7 +105,7 @@ def test_rigid_liquid_equals_liquid_counted_as_cargo(coarse_fpso):
 
 
 from hybrid import frequency  # noqa: E402
-from hybrid.coefficients import radiation_coefficients  # noqa: E402
+from hybrid.hydro.coefficients import radiation_coefficients  # noqa: E402
 
 
 def test_roll_free_decay_period_and_energy(coarse_fpso):
@@ -153,7 +153,8 @@ def test_vof_tanks_stable_and_close_to_linear_at_small_amplitude(coarse_fpso, fi
     for w in (0.4, 0.9):
         result = {}
         for model in ("linear", "vof"):
-            setup = Setup.build(case, fill=fill, model=model, roll_damping_ratio=0.10, tank_damping_ratio=0.0, db=db, vof_cells=(48, 34))
+            setup = Setup.build(case, fill=fill, model=model, roll_damping_ratio=0.10, tank_damping_ratio=0.0, db=db,
+                                vof_cells=(48, 34))
             T = 2 * np.pi / w
             wave = RegularWave(amp, w, 90.0, 3 * T).bind(db)
             run = CoupledRun(setup.ship, setup.tanks(), wave, setup.time_step(w))
@@ -198,7 +199,7 @@ def test_one_irregular_run_gives_the_rao_of_the_regular_sweep(coarse_fpso):
     is the frequency domain's to 0.4 %, checked above; three regular runs are checked directly
     too). The same record as a non-periodic sea, Welch with Hann windows of 675 s over 2,700 s,
     came to 3.9-5.7 % of the peak depending on the seed: leakage at the sharp coupled peaks."""
-    from hybrid.runs import run_irregular
+    from hybrid.timedomain.runs import run_irregular
 
     case, db = coarse_fpso
     setup = Setup.build(case, fill=0.37, model="linear", roll_damping_ratio=0.10, db=db)
@@ -224,7 +225,7 @@ def test_a_run_started_on_the_frequency_domain_solution_is_periodic_at_once(coar
     the frequency domain's within 0.5 % of the roll peak and the run settles in its first check
     (two windows); from rest the first window after the ramp is off by more than 2 % (measured
     4.7 and 16 %; the warm start 0.07 and 0.06 %)."""
-    from hybrid.rao import harmonic_fit
+    from hybrid.analysis.rao import harmonic_fit
 
     case, db = coarse_fpso
     setup = Setup.build(case, fill=0.18, model="linear", roll_damping_ratio=0.10, db=db)
@@ -251,7 +252,7 @@ def test_vof_sections_started_on_the_frequency_domain_solution(coarse_fpso):
     (the ship's motion with undamped linear tanks; each section's surface and flow the linear
     modes' at t = 0): the first 5-period window's roll is that solution's within 3 % of its peak
     at 0.4 and 0.9 rad/s (measured 1.2 and 0.2 %), and the sections' walls start off level."""
-    from hybrid.rao import harmonic_fit
+    from hybrid.analysis.rao import harmonic_fit
 
     case, db = coarse_fpso
     lin = Setup.build(case, fill=0.37, model="linear", roll_damping_ratio=0.10, tank_damping_ratio=0.0, db=db)
@@ -269,10 +270,10 @@ def test_vof_sections_started_on_the_frequency_domain_solution(coarse_fpso):
 
 
 def test_the_sections_advanced_side_by_side_give_the_same_run_to_the_bit(coarse_fpso, monkeypatch):
-    """Two VOF sections (24 x 17, 18 %) advanced on two threads (hybrid.simulate.TANK_THREADS)
+    """Two VOF sections (24 x 17, 18 %) advanced on two threads (hybrid.timedomain.simulate.TANK_THREADS)
     and one after the other: the same motions, loads and probes, bit for bit (the sections share
     nothing over a coupling step)."""
-    from hybrid import simulate
+    from hybrid.timedomain import simulate
 
     case, db = coarse_fpso
     vof = Setup.build(case, fill=0.18, model="vof", db=db, vof_cells=(24, 17))

@@ -1,4 +1,4 @@
-"""The statistics of hybrid.extremes on synthetic Gaussian records of known spectrum: the peak
+"""The statistics of hybrid.analysis.extremes on synthetic Gaussian records of known spectrum: the peak
 routes to the most probable maximum bracket the exact Rayleigh answer, sigma sqrt(2 ln(D / tz)),
 and the Gumbel route the true mode of the maximum (by Monte Carlo), within their stated 95 %
 intervals at about the nominal rate; the declustering and the sampling rules."""
@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from hybrid.extremes import clusters, cycles, samples, statistics
+from hybrid.analysis.extremes import clusters, cycles, samples, statistics
 
 D = 10800.0       # s: 3 hours
 DT = 0.25

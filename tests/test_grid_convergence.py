@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from hybrid.grid_convergence import richardson
+from hybrid.analysis.grid_convergence import richardson
 
 
 @pytest.mark.parametrize("p", [1.0, 2.0])
@@ -43,7 +43,7 @@ def test_a_grid_qualifies_only_with_the_estimates_uncertainty_and_the_runs_band_
     0.5 % off, so with 2 % it qualifies (0.5 % + 0.21 %), with 0.6 % it does not; 48 x 34 (2 %
     off) fails 2 % once the uncertainty is counted; an unsettled run whose windows spread 1.5 %
     fails where the settled one passed; an undetermined point qualifies no grid."""
-    from hybrid.grid_convergence import coarsest_qualifying, margin, qualifies
+    from hybrid.analysis.grid_convergence import coarsest_qualifying, margin, qualifies
 
     f = lambda n: 2.0 * (1 - 0.08 * (24 / n) ** 2)
     grids = ((24, 17), (48, 34), (96, 68), (192, 136))
@@ -80,7 +80,7 @@ def test_grids_that_agree_within_the_floor_are_converged():
 def test_a_grids_errors_and_note_come_from_the_study_points():
     """A study on a second-order power law: each grid's peak error relative to the limit and its
     trough error in deg/m, as the note that `hybrid compare` prints gives them."""
-    from hybrid.grid_convergence import grid_errors, grid_note
+    from hybrid.analysis.grid_convergence import grid_errors, grid_note
 
     peak = lambda n: 2.0 * (1 - (24 / n) ** 2 * 0.08)          # 8 % low on 24, 2 % on 48
     trough = lambda n: 0.05 + 0.16 * (24 / n) ** 2              # +0.16 deg/m on 24, +0.04 on 48
@@ -103,7 +103,7 @@ def test_a_grids_errors_and_note_come_from_the_study_points():
 
 
 def test_the_verdict_per_filling_names_the_points_a_grid_misses():
-    from hybrid.grid_convergence import grid_note, grid_verdict
+    from hybrid.analysis.grid_convergence import grid_note, grid_verdict
 
     pts = [{"fill": 0.18, "omega_rad_s": 0.51, "kind": "between", "roll_deg_per_m": {"96x68": 0.635},
             "converged_deg_per_m": 0.622, "margin": {"96x68": 0.026}},
@@ -124,8 +124,8 @@ def test_a_curve_is_measured_against_the_estimate_in_percent_of_the_fillings_pea
     the grid-converged roll, in % of the largest estimate at that filling (the peak the issue's
     1 % and 2 % are of), and say where the study has no estimate; --quick's VOF frequencies are
     the study's points of the filling."""
-    from hybrid.compare import QUICK, QUICK_VOF_BEAM, vof_frequencies
-    from hybrid.grid_convergence import distance_lines
+    from hybrid.analysis.grid_convergence import distance_lines
+    from hybrid.studies.compare import QUICK, QUICK_VOF_BEAM, vof_frequencies
 
     study = {"points": [
         {"fill": 0.37, "omega_rad_s": 0.42, "kind": "peak", "converged_deg_per_m": 2.0, "uncertainty_deg_per_m": 0.02},

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from scipy.integrate import dblquad
 
-from hybrid.hull import StadiumHull
+from hybrid.hydro.hull import StadiumHull
 
 
 def test_exact_volume_against_direct_integration():

@@ -1,11 +1,11 @@
-"""Impact statistics of pressure histories (hybrid.impacts) on records whose answer is known:
+"""Impact statistics of pressure histories (hybrid.analysis.impacts) on records whose answer is known:
 records without impacts (linear seas, gas, a flat record with a blip) have none; a triangular
 spike on a wet record is one, its rise and impulse above the threshold those of the triangle
 (worked out by hand, not by the code's trapezoids)."""
 import numpy as np
 import pytest
 
-from hybrid.impacts import default_threshold, find_impacts, impact_floor, impact_statistics
+from hybrid.analysis.impacts import default_threshold, find_impacts, impact_floor, impact_statistics
 
 FPSO_FLOOR = impact_floor(1000.0, 9.81, 32.23)       # Pa: 0.1 rho g H of the FPSO's 32.23 m tanks
 MODEL_FLOOR = impact_floor(1000.0, 9.81, 0.7)        # of a 0.7 m model tank

@@ -1,9 +1,9 @@
 """Rung 1 of the verification ladder: K(t) and A(inf) against closed-form transform pairs."""
+import analytic as an
 import numpy as np
 import pytest
 from scipy.integrate import quad
 
-import analytic as an
 from irf import frequency_response, infinite_frequency_added_mass, retardation_function
 from irf.kernel import fit_tail_exponent, tail_kernel_shape
 from irf.quadrature import filon_transform

@@ -5,10 +5,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hybrid.case import TankSpec, load_case
-from hybrid.ship import ShipState
-from hybrid.tanks import TankGeometry, build_tanks
-from hybrid.tanks.linear import LinearTank, SloshPlane
+from hybrid.input.case import TankSpec, load_case
+from hybrid.model.ship import ShipState
+from hybrid.model.tanks import TankGeometry, build_tanks
+from hybrid.model.tanks.linear import LinearTank, SloshPlane
 from vof2d.linear import roll_moment, sway_response
 
 ROOT = Path(__file__).parents[1]

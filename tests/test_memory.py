@@ -1,8 +1,8 @@
 """The time-domain radiation force of a harmonic motion is (A(w) - A(inf)) xddot + B(w) xdot."""
+import analytic as an
 import numpy as np
 import pytest
 
-import analytic as an
 from irf import ConvolutionMemory, StateSpaceMemory
 
 

@@ -52,9 +52,9 @@ def _edited(path, tmp_path, old, new, name):
     (["run", "TANKLESS", "--omega", "0.5", "--fill", "0.3"], "fill 0.3"),
 ])
 def test_a_flag_the_command_would_not_use_is_refused_before_the_bem(tmp_path, capsys, monkeypatch, argv, names):
-    import hybrid.bem
+    import hybrid.hydro.bem
 
-    monkeypatch.setattr(hybrid.bem, "run_bem", lambda *a, **k: pytest.fail("the BEM ran before the refusal"))
+    monkeypatch.setattr(hybrid.hydro.bem, "run_bem", lambda *a, **k: pytest.fail("the BEM ran before the refusal"))
     tankless = FPSO.read_text().split("[[tanks]]")[0] + "[simulation]" + FPSO.read_text().split("[simulation]")[1]
     (tmp_path / "tankless.toml").write_text(tankless)
     subs = {"CASE": str(FPSO), "TANKLESS": str(tmp_path / "tankless.toml")}
@@ -66,8 +66,8 @@ def test_a_flag_the_command_would_not_use_is_refused_before_the_bem(tmp_path, ca
 def test_the_frequency_domain_of_vof_tanks_is_refused_in_the_api(coarse_fpso):
     """frequency_domain() once dropped VOF tanks (roll 2.4637 deg/m, the rigid answer, as "freq
     (vof)"); linear_response() is the linear tanks' answer in their place, and says so in its name."""
-    from hybrid.checks import InputError
-    from hybrid.setup import Setup, frequency_domain, linear_response
+    from hybrid.input.limits import InputError
+    from hybrid.model.setup import Setup, frequency_domain, linear_response
 
     case, db = coarse_fpso
     vof = Setup.build(case, 0.18, "vof", db=db, vof_cells=(24, 17))
@@ -176,8 +176,8 @@ def test_a_multisine_run_beyond_linear_theory_is_marked_implausible(coarse_fpso,
 def test_an_emptied_history_is_run_again_with_a_warning(coarse_fpso, tmp_path, caplog):
     """A run whose .h5 was cut to 0 bytes was read back as finished; now it is redone (a warning
     naming the file), and the curve is the same."""
-    from hybrid.curves import rao_curve
-    from hybrid.setup import Setup
+    from hybrid.model.setup import Setup
+    from hybrid.studies.curves import rao_curve
 
     case, db = coarse_fpso
     setup = Setup.build(case, 0.37, "linear", db=db)
@@ -197,7 +197,7 @@ def test_an_emptied_history_is_run_again_with_a_warning(coarse_fpso, tmp_path, c
 def test_peaks_come_from_the_samples_and_wiggles_are_not_peaks():
     """peaks.csv once put a peak at 0.610 rad/s, 2.469 deg/m, above every sample (2.320 at 0.58),
     from a parabola, and listed 0.002 deg/m wiggles at 1.15 rad/s as peaks."""
-    from hybrid.rao import peaks_and_troughs
+    from hybrid.analysis.rao import peaks_and_troughs
 
     w = np.round(np.arange(0.30, 1.21, 0.03), 4)
     a = 2.4 / (1 + ((w - 0.61) / 0.06) ** 2) + 0.3
@@ -213,7 +213,7 @@ def test_peaks_come_from_the_samples_and_wiggles_are_not_peaks():
 def test_a_byte_order_mark_and_overlapping_tanks(tmp_path):
     """A case saved with a UTF-8 BOM once gave "Invalid statement (at line 1, column 1)"; two tanks
     overlapping by 40 m were accepted."""
-    from hybrid.case import CaseError, load_case
+    from hybrid.input.case import CaseError, load_case
 
     (tmp_path / "bom.toml").write_bytes(b"\xef\xbb\xbf" + FPSO.read_bytes())
     assert [t.name for t in load_case(tmp_path / "bom.toml").tanks] == ["aft", "fore"]
@@ -227,7 +227,7 @@ def test_the_recompute_line_explains_against_the_newest_result(tmp_path):
     the database changed" when only the database had)."""
     import os
 
-    from hybrid.provenance import Provenance, stale_reason
+    from hybrid.studies.provenance import Provenance, stale_reason
 
     now = Provenance("case-b", "db-2", "p")
     for name, prov, age in (("old", Provenance("case-a", "db-1", "p"), 100), ("new", Provenance("case-b", "db-1", "p"), 0)):

@@ -1,10 +1,10 @@
 """The ship's radiation model assembled from a database."""
+import analytic as an
 import numpy as np
 import pytest
-
-import analytic as an
-from hybrid.radiation import build_radiation_model, roll_natural_frequency
 from test_database import make_db
+
+from hybrid.hydro.radiation import build_radiation_model, roll_natural_frequency
 
 
 def test_roll_natural_frequency_closed_form():

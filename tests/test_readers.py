@@ -1,8 +1,8 @@
 """Readers: a Capytaine dataset, its NetCDF export and its WAMIT export give one database."""
 import numpy as np
 import pytest
-
 from bodies import small_barge_dataset
+
 from irf.readers import from_capytaine, read_capytaine_netcdf, read_wamit
 
 

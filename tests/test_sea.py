@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from hybrid.cli import main
-from hybrid.seastate import SeaState, components_for, seed_of
-from hybrid.waves import jonswap
+from hybrid.model.seastate import SeaState, components_for, seed_of
+from hybrid.model.waves import jonswap
 
 CASE = str(Path(__file__).resolve().parents[1] / "cases" / "fpso.toml")
 
@@ -54,10 +54,10 @@ def test_a_realisation_rerun_alone_is_the_same_to_the_bit(linear_sea, tmp_path):
     root = np.random.SeedSequence(1).spawn(3)
     assert np.array_equal(seed_of(1, 2).generate_state(8), root[2].generate_state(8))
     # the third seed alone, in this process (the command ran it in a pool worker), in a folder of its own
-    from hybrid.sea import specs_for
-    from hybrid.setup import Setup
-    from hybrid.case import load_case
-    from hybrid.sweep import run_sweep
+    from hybrid.input.case import load_case
+    from hybrid.model.setup import Setup
+    from hybrid.studies.sea import specs_for
+    from hybrid.studies.sweep import run_sweep
 
     setup = Setup.build(load_case(CASE), fill=0.37, model="linear", progress=False)
     spec = specs_for(SeaState(2.0, 12.0), setup, seeds=3, duration=1800.0, entropy=1)[2]
@@ -102,9 +102,9 @@ def test_the_design_wave_gives_its_target_through_the_linear_time_domain():
     """The MLER wave is built from the frequency domain's RAO to give a roll of `target` at t0; the
     Cummins time domain with linear tanks, an independent model of the same ship, must give it back
     (to the TD-FD agreement of a transient group, here 2 %) at t0 and within a tenth of a period."""
-    from hybrid.case import load_case
-    from hybrid.design_wave import run_design_wave
-    from hybrid.setup import Setup
+    from hybrid.input.case import load_case
+    from hybrid.model.setup import Setup
+    from hybrid.timedomain.design_wave import run_design_wave
 
     setup = Setup.build(load_case(CASE), fill=0.37, model="linear", progress=False)
     sea = SeaState(4.0, 12.0)

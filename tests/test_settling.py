@@ -1,4 +1,4 @@
-"""hybrid.settling on records of known answer: a decaying transient (settled), a free mode beating
+"""hybrid.analysis.settling on records of known answer: a decaying transient (settled), a free mode beating
 with the forced one (beating: the mean within its interval, where one window is not), a response
 still building up (growing, at the rate the envelope gives), and the duration rule."""
 import math
@@ -6,8 +6,15 @@ import math
 import numpy as np
 import pytest
 
-from hybrid.settling import (MIN_TREND_WINDOWS, SETTLE_FLOOR_DEG_PER_M, max_duration_for, nearest, read, stop_at,
-                             tolerance)
+from hybrid.analysis.settling import (
+    MIN_TREND_WINDOWS,
+    SETTLE_FLOOR_DEG_PER_M,
+    max_duration_for,
+    nearest,
+    read,
+    stop_at,
+    tolerance,
+)
 
 W = 0.57                  # rad/s
 T = 2 * math.pi / W
@@ -107,7 +114,7 @@ def test_the_longest_a_run_goes_on_follows_from_its_modes():
 
 
 def test_a_growing_run_ends_at_its_limit_and_a_beating_one_holds_its_beat():
-    """hybrid.settling.stop_at, where hybrid.runs.run_regular ends a run: a response still building
+    """hybrid.analysis.settling.stop_at, where hybrid.timedomain.runs.run_regular ends a run: a response still building
     up ends at the limit (going on to the cap shows no answer sooner); two free modes 0.02 and
     0.035 rad/s from the wave (5 % and 3 % of the response) read over 800 s beat without an answer
     within the tolerance, and the run goes on until the later half of its record holds two turns

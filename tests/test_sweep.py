@@ -6,8 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hybrid.results import IrregularResult, RegularResult
-from hybrid.sweep import RunSpec, SweepError, run_sweep
+from hybrid.studies.sweep import RunSpec, SweepError, run_sweep
+from hybrid.timedomain.results import IrregularResult, RegularResult
 
 
 def specs(omegas):
@@ -159,8 +159,8 @@ def test_multisine_run_in_a_sweep_gives_the_frequency_domain_rao(coarse_fpso, tm
     within 5 % of the frequency domain's peak at every harmonic whose coherence exceeds 0.9 (most of
     them; measured 3.0 % for sway, 0.2 % for roll), on a coupling step that divides the period; a
     rerun reads the result back."""
-    from hybrid.setup import Setup, frequency_domain
-    from hybrid.sweep import MultisineSpec
+    from hybrid.model.setup import Setup, frequency_domain
+    from hybrid.studies.sweep import MultisineSpec
 
     case, db = coarse_fpso
     period = 2 * np.pi / 0.05
@@ -264,7 +264,7 @@ def test_a_scheduler_that_cannot_be_reached_is_one_line(coarse_fpso, tmp_path, c
 
 
 def test_a_scheduler_without_workers_is_reported_not_waited_on(coarse_fpso, tmp_path, monkeypatch):
-    import hybrid.sweep as sweep
+    import hybrid.studies.sweep as sweep
 
     distributed = pytest.importorskip("dask.distributed")
     case, _ = coarse_fpso

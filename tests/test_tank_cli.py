@@ -6,9 +6,9 @@ import h5py
 import numpy as np
 import pytest
 
-from hybrid.case import CaseError
 from hybrid.cli import main
-from hybrid.tankrun import load_tank_case, run_tank
+from hybrid.input.case import CaseError
+from hybrid.timedomain.tankrun import load_tank_case, run_tank
 
 REF = Path(__file__).parents[1] / "cases" / "tank_sway.toml"
 

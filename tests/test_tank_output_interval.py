@@ -1,6 +1,6 @@
 """`hybrid tank`: how often the rows are written never changes the physics.
 
-The tank marches on its own step (hybrid.tankrun: [run] time_step, by default from the grid and the
+The tank marches on its own step (hybrid.timedomain.tankrun: [run] time_step, by default from the grid and the
 motion); [run] output_interval only picks the rows. Before, the output interval was the step the
 tank was advanced by, so on a 10 x 8 grid F_h at t = 0.05 s read -4.63 / -3.62 / -3.03 / -2.97 N/m
 for output intervals 0.05 / 0.01 / 0.001 / 0.0001 s.
@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hybrid.case import CaseError
 from hybrid.cli import main
-from hybrid.tankrun import load_tank_case, run_tank
+from hybrid.input.case import CaseError
+from hybrid.timedomain.tankrun import load_tank_case, run_tank
 
 REF = Path(__file__).parents[1] / "cases" / "tank_sway.toml"
 PROBES = "probes = [-0.45, 0.45]\npressure_probes = [[-0.5, 0.1], [0.5, 0.3]]"

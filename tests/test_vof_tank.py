@@ -370,7 +370,7 @@ def test_a_coupling_step_of_one_sub_step_returns_the_load_at_its_end():
     at the steps' ends agrees in amplitude and phase. A sub-step's load belongs to its middle;
     alone in its step it was returned as the end's, half a step late (2.5 deg of phase here, 1.6 %
     of the FPSO's roll at 56 %); the extrapolation from the step before puts it at the end."""
-    from hybrid.rao import harmonic_fit
+    from hybrid.analysis.rao import harmonic_fit
 
     k = np.pi
     w = 0.6 * np.sqrt(9.81 * k * np.tanh(k * 0.35))

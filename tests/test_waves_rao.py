@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from hybrid.rao import harmonic_fit, responding, window_fits
-from hybrid.waves import IrregularWave, RegularWave, jonswap, ramp
+from hybrid.analysis.rao import harmonic_fit, responding, window_fits
+from hybrid.model.waves import IrregularWave, RegularWave, jonswap, ramp
 from irf import HydroDatabase
 
 
@@ -85,7 +85,7 @@ def test_cross_spectral_rao_recovers_a_known_filter():
     project's exp(+i w t) convention (a pure delay tau is exp(-i w tau))."""
     from scipy.signal import lfilter
 
-    from hybrid.rao import cross_spectral_rao
+    from hybrid.analysis.rao import cross_spectral_rao
 
     rng = np.random.default_rng(3)
     dt = 0.1
@@ -107,7 +107,7 @@ def test_cross_spectral_rao_recovers_a_known_filter():
 
 
 def test_a_peak_is_settled_only_when_its_three_samples_are():
-    from hybrid.compare import peak_settled
+    from hybrid.studies.compare import peak_settled
 
     w = np.array([0.3, 0.4, 0.5, 0.6, 0.7])
     settled = np.array([True, True, True, False, True])

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .plic import rect_area, reconstruct
+from .plic import reconstruct, rect_area
 
 
 @njit(cache=True, nogil=True)

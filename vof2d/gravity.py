@@ -19,7 +19,6 @@ from numba import njit
 
 from .plic import segment_midpoint
 
-
 HALF = 3          # a height function sums 2 HALF + 1 cells (Basilisk's 7-cell columns)
 FULL = 1e-6      # how close to 0 or 1 the stencil's end cells must be
 

@@ -24,7 +24,7 @@ class OddModes:
     k_n = n pi / L for odd n, w_n^2 = g k_n tanh(k_n h); x_n = -4 / (L k_n^2) is the projection
     of the abscissa x on cos(k_n xi) (xi = x + L/2), so (L/2) x_n = int x cos(k_n xi) dx; psi_n the
     projection of the Stokes-Joukowski potential for rotation about the point (0, y_C) at the
-    surface. The ship's linear tank model (hybrid.tanks.linear) is built on these too."""
+    surface. The ship's linear tank model (hybrid.model.tanks.linear) is built on these too."""
     n: np.ndarray
     k: np.ndarray
     omega2: np.ndarray

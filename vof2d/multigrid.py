@@ -124,8 +124,9 @@ def _k_lower(i, colour):
 def _gs_colour(L, R, D, U, I, F, E, O, colour):
     """Gauss-Seidel on one colour's cells E from the other colour's O, in the split storage: the
     inner loop has unit stride (8 instead of 18 us a half-sweep at 100 x 70 with the strided loop
-    over the natural storage, the same updates in the same arithmetic order). In row i the other colour's lower and upper neighbours of
-    cell k are k - 1 and k where the colour's cells are the even j, k and k + 1 where they are odd."""
+    over the natural storage, the same updates in the same arithmetic order). In row i the other
+    colour's lower and upper neighbours of cell k are k - 1 and k where the colour's cells are the
+    even j, k and k + 1 where they are odd."""
     n0, m = E.shape[0] - 2, E.shape[1] - 2
     for i in range(1, n0 + 1):
         if _k_lower(i, colour) == -1:         # the two loops differ by a constant offset only,

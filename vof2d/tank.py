@@ -35,8 +35,18 @@ from .multigrid import PressureSolveError
 from .plic import reconstruct
 from .poisson import TANK_TOL, PressureSolver
 from .pressure import outside, point_pressures
-from .stepping import (NAN_AFTER, NAN_BEFORE, OK, SOLVE_FAILED, TOO_FAST, advance_multigrid, book_substep,
-                       momenta, plan_substep, stable_step)
+from .stepping import (
+    NAN_AFTER,
+    NAN_BEFORE,
+    OK,
+    SOLVE_FAILED,
+    TOO_FAST,
+    advance_multigrid,
+    book_substep,
+    momenta,
+    plan_substep,
+    stable_step,
+)
 from .substep import finish, predict, substep_multigrid
 
 

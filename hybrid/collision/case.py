@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..case import CaseError, _default, read_toml
+from hybrid.input.case import CaseError, _default, read_toml
 
 
 @dataclass(frozen=True)
@@ -191,7 +191,8 @@ def _ship(t, name, rho, dims=None):
     lo, hi = BLOCK_COEFFICIENT
     if not lo <= cb <= hi:
         raise CaseError(f"{t.source}: [{t.where}] draught: {draught:g} m for {mass:g} kg on a {length:g} x {breadth:g} m "
-                        f"hull in {rho:g} kg/m^3 water gives a block coefficient m / (rho L B T) = {cb:.3g}, outside {lo:g}..{hi:g}; give the "
+                        f"hull in {rho:g} kg/m^3 water gives a block coefficient m / (rho L B T) = {cb:.3g}, "
+                        f"outside {lo:g}..{hi:g}; give the "
                         f"draught at which this mass floats (about {mass / (rho * length * breadth * 0.9):.3g} m at 0.9)")
     return ShipModel(name, length, breadth, draught, mass, kg, lcg, radii, (mu1, *mu), cd)
 

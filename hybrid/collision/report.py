@@ -22,8 +22,8 @@ SERIES = (("t", "s"), ("force", "N"), ("penetration", "m"), ("E_D", "J"), ("u_st
 
 def result_file(out, case, test, model, duration=None):
     """(words, provenance, path) of a test's result: the file says what it is in words, then the
-    key of everything that made it (hybrid.provenance)."""
-    from ..provenance import collision_provenance
+    key of everything that made it (hybrid.studies.provenance)."""
+    from hybrid.studies.provenance import collision_provenance
 
     words = f"{test.name}_{model}" if duration is None else f"{test.name}_{model}_{duration:g}s"
     prov = collision_provenance(case, test, model, duration)
@@ -86,7 +86,7 @@ def table_rows(results, case):
 
 
 def write_table(path, rows):
-    from ..results import write_csv
+    from hybrid.timedomain.results import write_csv
 
     cols = COLUMNS + EXTRA
     return write_csv(path, cols, [[row[c] if isinstance(row[c], str) else float(row[c]) for c in cols] for row in rows],

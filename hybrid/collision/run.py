@@ -4,7 +4,7 @@ The contact force is evaluated at every stage from the ships' positions (the pap
 over the step); the foam's deepest crush is updated after each accepted step. With VOF tanks
 the ships advance in fixed coupling steps: predict with the tank loads extrapolated, advance
 the tank sections under the predicted motion, re-integrate the step with the loads going
-linearly from the old to the new (as hybrid.simulate does for the seakeeping runs).
+linearly from the old to the new (as hybrid.timedomain.simulate does for the seakeeping runs).
 """
 from __future__ import annotations
 
@@ -15,8 +15,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 from scipy.integrate import RK45
 
-from ..case import TANK_MODELS as MODELS
-from ..simulate import coupling_step
+from hybrid.input.case import TANK_MODELS as MODELS
+from hybrid.timedomain.simulate import coupling_step
+
 from .contact import FoamContact
 from .ships import ShipBody, cross, rotation
 from .sloshing import graham_rodriguez
@@ -223,8 +224,8 @@ def run_collision(case: CollisionCase, test: CollisionTest, tank_model="linear",
 
 
 def _ship_state(system, t, y):
-    """The striking ship's motion at G for hybrid.tanks.vof (inertial, small-angle rates)."""
-    from ..ship import ShipState
+    """The striking ship's motion at G for hybrid.model.tanks.vof (inertial, small-angle rates)."""
+    from hybrid.model.ship import ShipState
 
     ya = system.split(y)[0]
     d = system.rhs(t, y)[:system.nA]
@@ -237,10 +238,10 @@ def _ship_state(system, t, y):
 
 
 def vof_tanks(case, test, system):
-    """The striking ship's tanks as vof2d longitudinal sections (hybrid.tanks.vof.VofTank)."""
-    from ..case import TankSpec
-    from ..tanks import TankGeometry
-    from ..tanks.vof import VofTank
+    """The striking ship's tanks as vof2d longitudinal sections (hybrid.model.tanks.vof.VofTank)."""
+    from hybrid.input.case import TankSpec
+    from hybrid.model.tanks import TankGeometry
+    from hybrid.model.tanks.vof import VofTank
 
     sa = system.models[0]
     ref = (sa.lcg, 0.0, sa.kg - sa.draught)

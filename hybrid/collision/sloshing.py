@@ -8,7 +8,7 @@ Seed 000 eqs (4)-(6), for mode n = 1, 2, 3 (the odd standing waves 2n - 1 of the
 
 Eq. (4) as printed has pi^2; pi^3 is what makes k_n = w_n^2 m_n agree with eq. (5) and the
 masses add up to m_T in a shallow tank (and it is what the exact potential-flow modes of
-hybrid.tanks.linear.SloshPlane give). Eq. (6) prints c_n = w_n delta / pi, which lacks m_n
+hybrid.model.tanks.linear.SloshPlane give). Eq. (6) prints c_n = w_n delta / pi, which lacks m_n
 (it is 2 zeta w_n m_n for small delta).
 """
 from __future__ import annotations

@@ -1,12 +1,13 @@
 """Collision tests as a resumable set: each test's result file is read back when everything that
-made it is unchanged (hybrid.provenance), else the test is run again; the figures, the decrement
+made it is unchanged (hybrid.studies.provenance), else the test is run again; the figures, the decrement
 fit and the decrement sensitivity that `hybrid collide` offers on top."""
 from __future__ import annotations
 
 from pathlib import Path
 
-from ..provenance import recompute_line, stale_reason
-from ..results import write_csv
+from hybrid.studies.provenance import recompute_line, stale_reason
+from hybrid.timedomain.results import write_csv
+
 from . import run_collision
 from .case import dry_twin
 from .report import load_result, plot_energy_ratio, plot_pair, result_file, save_result

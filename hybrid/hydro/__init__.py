@@ -1,0 +1,7 @@
+"""Hydrodynamics of the hull: the frequency-domain database and the radiation model built on it.
+
+  hull          the parametric stadium hull
+  bem           the hull through Capytaine into an irf.HydroDatabase, cached next to the case
+  coefficients  the database's coefficients at any frequency (cubic splines), refused outside it
+  radiation     K(t), A(inf) and their diagnostics (irf)
+"""

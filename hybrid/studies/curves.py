@@ -1,0 +1,113 @@
+"""An RAO curve on a frequency grid, whichever way it is made: the frequency domain, one
+regular-wave run per frequency (a resumable sweep), or one multisine run whose harmonics are the
+grid's frequencies."""
+from __future__ import annotations
+
+import numpy as np
+
+from hybrid.analysis.rao import peaks_and_troughs
+from hybrid.input.limits import check, optional
+from hybrid.model.setup import frequency_domain, plane_for_heading
+from hybrid.timedomain.results import rao_table, write_csv
+from irf import DOFS
+
+from .sweep import MultisineSpec, RunSpec, run_sweep
+
+
+def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, tank_damping_ratio=None,
+              roll_damping_ratio=None, start="rest", jobs=1, scheduler=None, progress=True, hs=None, periods=2,
+              max_duration=None):
+    """(omegas, RAO (n, 6) complex, coherence (n, 6) or None, notes): notes["unsettled"] the
+    frequencies of runs that did not settle, notes["implausible"] (omega, why) of runs beyond
+    linear theory (hybrid.analysis.rao.implausible). domain: "freq", "time" or "multisine"; runs are
+    stored under `out` (hybrid.studies.sweep)."""
+    case = setup.case
+    if domain == "freq":
+        return omegas, frequency_domain(setup, omegas, heading_deg), None, {"unsettled": [], "implausible": [],
+                                                                            "settled": np.ones(len(omegas), bool)}
+    if domain == "multisine":
+        hs = optional("hs", hs)
+        periods = check("periods", periods, "count")
+        # harmonics 2 pi / period apart, the period from the grid's spacing, over the grid's range
+        dw = float(omegas[1] - omegas[0])
+        spec = MultisineSpec.on_grid(dw, float(omegas[0]), float(omegas[-1]), setup.ship.database.omega,
+                                     hs=hs or 4.0, periods=periods, model=setup.model, fill=setup.fill,
+                                     heading_deg=heading_deg, tank_damping_ratio=tank_damping_ratio,
+                                     roll_damping_ratio=roll_damping_ratio, vof_cells=setup.vof_cells,
+                                     vof_max_substep=setup.vof_max_substep)
+        h = spec.harmonics()
+        # always said: the harmonics are the spacing's multiples, not START + k spacing
+        print(f"multisine: {h.size} harmonics {dw:.4g} rad/s apart, {h[0]:.4g} to {h[-1]:.4g} rad/s (the multiples "
+              f"of the spacing; period {spec.period:.1f} s), Hs {spec.hs:g} m, {spec.duration:.0f} s simulated",
+              flush=True)
+        (r,) = run_sweep(case.path, [spec], out, jobs=1, scheduler=scheduler, progress=progress,
+                         desc="RAO (multisine)")
+        w, rao, coherence = spec.curve(r)
+        return w, rao, coherence, {"unsettled": [], "implausible": [("in the multisine run", r.implausible)]
+                                   if r.implausible else [], "hs": spec.hs, "settled": np.ones(len(w), bool)}
+    specs = [RunSpec(float(w), setup.model, setup.fill, heading_deg, amplitude, tank_damping_ratio, roll_damping_ratio,
+                     vof_cells=setup.vof_cells, max_duration=max_duration, start=start,
+                     vof_max_substep=setup.vof_max_substep) for w in omegas]
+    res = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
+                    desc="RAO (time domain)")
+    return omegas, np.array([r.rao for r in res]), None, {
+        "unsettled": [r.omega for r in res if not r.settled],
+        "unsettled_states": [r.state for r in res if not r.settled],
+        "states": [r.state for r in res], "uncertainty": np.array([r.uncertainty for r in res], float),
+        "implausible": [(f"at omega = {r.omega:.4g} rad/s", r.implausible) for r in res if r.implausible],
+        "settled": np.array([bool(r.settled) for r in res]), "amplitude": res[0].amplitude}
+
+
+def way_name(domain, model):
+    """The name of a way of making an RAO, the same in every figure and table (hybrid.figures.plots.WAY_COLOURS)."""
+    tanks = {"none": "no tanks", "rigid": "frozen", "linear": "linear", "vof": "VOF"}[model]
+    return {"freq": f"FD {tanks}", "time": f"TD {tanks}", "multisine": f"TD {tanks} multisine"}[domain]
+
+
+def write_curve(out, setup, omegas, rao, coherence, heading_deg, domain, title, notes):
+    """rao.csv (amplitude and phase per DOF, the coherence if any, whether each run settled, the
+    wave and the VOF grid it was made with) and rao.png of a curve, and the lines that say its
+    largest value, peaks and troughs in the DOF the tanks' plane follows: (lines, [png, csv])."""
+    from hybrid.figures.plots import plot_raos
+
+    from .compare import curve_label, tank_marks
+
+    settled = np.asarray(notes["settled"], bool)
+    amplitude, hs = notes.get("amplitude", ""), notes.get("hs", "")
+    cells = setup.inputs().get("vof_cells")
+    grid = f"{cells[0]}x{cells[1]}" if cells else ""
+    header, rows = rao_table(omegas, rao)
+    if coherence is not None:
+        header += [f"{d}_coherence" for d in DOFS]
+        rows = [row + list(c) for row, c in zip(rows, coherence)]
+    i = 4 if plane_for_heading(heading_deg) == "longitudinal" else 3    # the DOF the VOF sections' plane follows
+    states = notes.get("states") or ["settled"] * len(omegas)
+    full_unc = notes.get("uncertainty")          # none for the frequency domain and multisine curves
+    full_unc = np.zeros((len(omegas), 6)) if full_unc is None else np.asarray(full_unc)
+    unc = np.degrees(full_unc[:, i])
+    header += ["settled", "state", f"{DOFS[i]}_uncertainty_deg_per_m", "wave_amplitude_m", "hs_m", "vof_cells"]
+    rows = [row + [bool(s), st, u, amplitude, hs, grid] for row, s, st, u in zip(rows, settled, states, unc)]
+    csv = out / "rao.csv"
+    write_csv(csv, header, rows, [None] * (len(header) - 6) + [None, None, ".3g", "g", "g", None])
+    detail = ", ".join(filter(None, [f"VOF {cells[0]} x {cells[1]} cells" if cells else "",
+                                     f"a = {amplitude:g} m" if amplitude != "" else "",
+                                     f"Hs {hs:g} m" if hs != "" else "", "linear" if domain == "freq" else ""]))
+    way = way_name(domain, setup.model)
+    marks = tank_marks(setup.case, setup.fill, heading_deg) if setup.model in ("linear", "vof") else []
+    png = plot_raos(out / "rao.png", {curve_label(way, detail, settled): (omegas, rao, settled, states, full_unc)},
+                    heading_deg, marks,
+                    title)
+    amp = np.degrees(np.abs(rao[:, i]))
+    k = int(np.argmax(amp))
+    lines = [f"{way} ({detail}): {DOFS[i]} RAO maximum {amp[k]:.3f} deg/m at {omegas[k]:.3f} rad/s"
+             + ("" if settled[k] else " (not settled)")]
+    peaks, troughs = peaks_and_troughs(omegas, amp)
+    for name, items in (("peaks", peaks), ("troughs", troughs)):
+        lines.append(f"{DOFS[i]} {name}: "
+                     + ("; ".join(f"{v:.3f} deg/m at {w:.3f} +- {dw:.3f} rad/s" for w, v, dw in items)
+                        or "none inside the range"))
+    if not settled.all():
+        kinds = ", ".join(f"{states.count(k)} {k}" for k in ("beating", "growing", "short") if k in states)
+        lines.append(f"{int((~settled).sum())} of {len(settled)} runs have no answer within the tolerance ({kinds}; "
+                     "settled = 0 in rao.csv, hollow in rao.png; the state and uncertainty columns say how far)")
+    return lines, [png, csv]
