@@ -104,8 +104,8 @@ def test_rigid_liquid_equals_liquid_counted_as_cargo(coarse_fpso):
     assert np.abs(td[3] - frequency_domain(rigid, [0.5])[0, 3]) < 0.01 * np.abs(r_rigid[:, 3]).max()
 
 
-from hybrid import frequency  # noqa: E402
 from hybrid.hydro.coefficients import radiation_coefficients  # noqa: E402
+from hybrid.model import frequency  # noqa: E402
 
 
 def test_roll_free_decay_period_and_energy(coarse_fpso):
