@@ -15,4 +15,25 @@ What each hands to the next: input a Case; hydro an irf.HydroDatabase and a Radi
 model a Setup (ship, tanks, free modes); timedomain a run record (hybrid.timedomain.results)
 and its HDF5 history; studies the records of many runs, read back by their provenance, as
 curves and tables; the figures draw any of them.
+
+Words that name more than one thing here, and which is meant where:
+
+  heading    the direction the waves travel to, deg (90 beam, 180 head; `--heading`, heading_deg)
+  plane      the plane a VOF section lies in, which the heading picks (hybrid.model.setup.
+             plane_for_heading): transverse for beam seas (sway, heave, roll), longitudinal for
+             head seas (surge, heave, pitch)
+  seas       a figure's or table's heading in words: beam, head
+  tank       (1) a case's [[tanks]] entry, its box and liquid (hybrid.input.case.TankSpec);
+             (2) that box at a filling, placed in the ship (hybrid.model.tanks.TankGeometry);
+             (3) a tank model driven by the ship (hybrid.model.tanks.TankModel: rigid, linear,
+             vof); (4) a vof2d.Tank, the 2D section a VOF model advances, which `hybrid tank`
+             also runs alone under a prescribed motion from a tank case (TANK.toml)
+  spec       (1) TankSpec, a tank as the case file gives it; (2) RunSpec, one regular-wave run;
+             (3) MultisineSpec, one multisine run; (4) SeaStateSpec, one realisation of a sea
+             state: (2)-(4) are the sweeps' units of work (hybrid.studies.sweep), each with its
+             key, its provenance and its variant; (5) the dict `hybrid tank` reads its tank
+             case into (hybrid.timedomain.tankrun.load_tank_case)
+  variant    which model of the tanks a run uses and how: tank model, filling, the linear tanks'
+             damping ratio, the ship's roll damping ratio, the VOF grid and sub-step limit
+             (a Setup's inputs; the specs' setup_key)
 """

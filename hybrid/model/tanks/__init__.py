@@ -25,7 +25,7 @@ point, see Ship.with_cargo), "rigid" (frozen: adds nothing), "linear" (hybrid.mo
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -109,9 +109,13 @@ class TankGeometry:
         return s.length, s.breadth, -float(self.lever[0])
 
 
+@runtime_checkable
 class TankModel(Protocol):
+    """What the coupling loop, the recorder and the runs use of every tank model (the module's
+    text says what each member means); tests/test_tank_models.py holds each model to it."""
     kind: str
     geometry: TankGeometry
+    pressure_names: tuple
 
     @property
     def name(self) -> str: ...
@@ -123,7 +127,17 @@ class TankModel(Protocol):
 
     def probes(self) -> dict: ...
 
+    def pressures(self) -> tuple: ...
+
     def start_periodic(self, omega, x) -> None: ...
+
+
+@runtime_checkable
+class FrequencyDomainTank(TankModel, Protocol):
+    """A tank model with a frequency-domain counterpart (rigid, linear): what the frequency-domain
+    solution (hybrid.model.frequency) and a periodic start's first loads use."""
+
+    def frequency_matrix(self, omega) -> np.ndarray: ...
 
 
 class TankBase:
