@@ -32,8 +32,9 @@ coupled system the shorter of the time its transient takes to decay to SETTLE_RE
 periods of its beat with the wave, the longest over the modes; never more than the case's
 max_duration, which is the cap. A beating run without its answer there goes on until its later
 half holds BEAT_TURNS turns of the beat it shows (`Reading.needs`), within the cap; a run still
-growing there ends there (`stop_at`), reported as growing: the growth the limit has let it show
-is its answer, and going on to the cap showed none sooner (benchmarks/settling.py).
+growing there ends there (`stop_at`), reported as growing, without an answer (going on to the
+cap gave one of the four slow 18 % runs, 0.57 rad/s, its answer, for 1.5 times its CPU:
+benchmarks/settling.py).
 """
 from __future__ import annotations
 
