@@ -24,18 +24,13 @@ sys.path.insert(0, str(Path(__file__).parent))
 from record import commit, header  # noqa: E402
 
 from vof2d import Tank, TankMotion  # noqa: E402
+from vof2d.checks import harmonic_fit  # noqa: E402
 
 W, AMP, DT, START = 0.6, np.radians(2.0), 0.1, 3.0
 
 
 def roll(t):
     return TankMotion(phi=AMP * np.sin(W * t), phi_dot=AMP * W * np.cos(W * t), phi_ddot=-AMP * W * W * np.sin(W * t))
-
-
-def first_harmonic(t, y):
-    A = np.stack([np.ones_like(t), np.cos(W * t), np.sin(W * t)], axis=1)
-    c = np.linalg.lstsq(A, np.asarray(y), rcond=None)[0]
-    return float(np.hypot(c[1], c[2]))
 
 
 def measure(fill, cfl, duration):
@@ -50,7 +45,8 @@ def measure(fill, cfl, duration):
         m.append(loads.moment)
         f.append(loads.force_x)
     t = np.array(t)
-    return tank.steps - s0, time.process_time() - c0, first_harmonic(t, m), first_harmonic(t, f)
+    return (tank.steps - s0, time.process_time() - c0, abs(harmonic_fit(t, np.array(m), W, constant=True)),
+            abs(harmonic_fit(t, np.array(f), W, constant=True)))
 
 
 def main(argv=None):
