@@ -17,6 +17,8 @@ import h5py
 sys.path.insert(0, str(Path(__file__).parent))
 from record import commit, header  # noqa: E402
 
+from hybrid.timedomain.simulate import recorded_time  # noqa: E402
+
 ROOT = Path(__file__).parents[1]
 
 
@@ -30,11 +32,11 @@ def main(argv=None):
     total = 0.0
     for fill in a.fills:
         runs = []
-        runs = ROOT / "results" / "fpso" / f"rao_time_vof_fill{round(100 * float(fill))}_h90" / "runs"
-        for path in sorted(runs.glob("*.h5")):
+        folder = ROOT / "results" / "fpso" / f"rao_time_vof_fill{round(100 * float(fill))}_h90" / "runs"
+        for path in sorted(folder.glob("*.h5")):
             with h5py.File(path, "r") as f:
                 runs.append((float(f.attrs["input_omega_rad_s"]), str(f.attrs["state"]), float(f.attrs["cpu_time_s"]),
-                             float(f["t"][-1])))
+                             float(recorded_time(f)[-1])))
         if not runs:
             print(f"{100 * float(fill):.0f} %: no run files (run benchmarks/rao_cli.py first)")
             continue

@@ -16,6 +16,8 @@ import h5py
 sys.path.insert(0, str(Path(__file__).parent))
 from record import commit, header  # noqa: E402
 
+from hybrid.timedomain.simulate import recorded_time  # noqa: E402
+
 ROOT = Path(__file__).parents[1]
 TARGET_MIN = 30.0          # issue 27: 10 x 3 h with VOF tanks for one filling on 2 cores
 
@@ -33,7 +35,7 @@ def main(argv=None):
             with h5py.File(path, "r") as f:
                 if not f.attrs.get("complete", False):
                     continue
-                runs.append((float(f.attrs["cpu_time_s"]), float(f["t"][-1]), int(f.attrs.get("vof_substeps", 0)),
+                runs.append((float(f.attrs["cpu_time_s"]), float(recorded_time(f)[-1]), int(f.attrs.get("vof_substeps", 0)),
                              str(f.attrs["input_tank_model"]), list(f.attrs.get("input_vof_cells", [])),
                              float(f.attrs["input_fill"])))
         if not runs:

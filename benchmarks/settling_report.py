@@ -11,6 +11,7 @@ import numpy as np
 
 from hybrid.analysis.rao import harmonic_fit, responding, window_fits
 from hybrid.analysis.settling import read, stop_at
+from hybrid.timedomain.simulate import recorded_time
 
 PERIODS = 5          # the case's fit_periods
 OLD_TOL = 0.01
@@ -33,7 +34,7 @@ def window_change(x_last, x_prev, omega, amplitude, g=9.81, floor=0.05):
 
 def load(path):
     with h5py.File(path, "r") as f:
-        return (np.array(f["t"]), np.array(f["x"]), float(f.attrs["input_omega_rad_s"]),
+        return (np.array(recorded_time(f)), np.array(f["x"]), float(f.attrs["input_omega_rad_s"]),
                 float(f.attrs["input_amplitude_m"]), float(f.attrs.get("cpu_s", f.attrs.get("cpu_time_s", math.nan))),
                 bool(f.attrs.get("complete", False)))
 

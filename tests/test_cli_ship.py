@@ -70,7 +70,7 @@ def test_run_writes_history_and_plot(coarse_fpso, tmp_path, capsys):
     text = capsys.readouterr().out
     assert "roll" in text and "deg/m" in text and "settled: its last windows agree" in text
     with h5py.File(out) as h:
-        assert h.attrs["input_omega_rad_s"] == 0.6 and h["t"].shape[0] == h["x"].shape[0] > 1000
+        assert h.attrs["input_omega_rad_s"] == 0.6 and h["time"].shape[0] == h["x"].shape[0] > 1000
         assert h.attrs["probes"] == "aft_eta_port_m,aft_eta_aft_m,fore_eta_port_m,fore_eta_aft_m"
     assert out.with_suffix(".png").exists()
 
@@ -226,7 +226,7 @@ def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path
             own = h["pressure_max"][:, 7 * k:7 * k + 7]
             f = h[f"frames/largest_pressure_{tank}"]
             assert f["pressure_max"][0, 7 * k:7 * k + 7].max() == own.max()
-            assert f["t"][0] == h["t"][int(np.argmax(own.max(axis=1)))]
+            assert f["t"][0] == h["time"][int(np.argmax(own.max(axis=1)))]
     depth, height = 0.18 * 32.23, 32.23
     hydro = 1000.0 * 9.81 * depth + 1.0 * 9.81 * (height - depth)
     assert abs(p0[0] - hydro) < 1e-6 * hydro and abs(p0[7] - hydro) < 1e-6 * hydro

@@ -147,7 +147,7 @@ def test_a_full_disk_ends_the_run_in_one_line_with_its_rows_kept(coarse_fpso, tm
     line = one_error_line(capsys)
     assert code == 1 and str(out) in line and "no room on the disk" in line and "rows up to t =" in line
     with h5py.File(out) as h:
-        assert not h.attrs["complete"] and h["t"].shape[0] == 2000 and np.all(np.isfinite(h["x"][()]))
+        assert not h.attrs["complete"] and h["time"].shape[0] == 2000 and np.all(np.isfinite(h["x"][()]))
 
 
 def test_a_run_too_short_to_judge_is_not_settled(coarse_fpso, tmp_path, capsys):

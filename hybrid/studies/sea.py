@@ -20,6 +20,7 @@ import numpy as np
 
 from hybrid.analysis.extremes import COLUMNS, statistics
 from hybrid.analysis.rao import ROTATIONS
+from hybrid.timedomain.simulate import recorded_time
 from irf import DOFS
 
 from .sweep import SeaStateSpec, run_sweep
@@ -60,7 +61,7 @@ def read_records(run_dir, specs, results):
     dt = analysed = cut = None
     for spec, res in zip(specs, results):
         with h5py.File(Path(run_dir) / f"{spec.key}_{res.provenance['key']}.h5", "r") as h:
-            t = h["t"][:]
+            t = recorded_time(h)[:]
             keep = t >= res.cut - 1e-9
             dt = float(t[1] - t[0])
             x = h["x"][keep]

@@ -248,9 +248,11 @@ def _complete_histories(h5):
     """Whether h5 is a readable run file its run finished writing (attribute complete)."""
     import h5py
 
+    from hybrid.timedomain.simulate import recorded_time
+
     try:
         with h5py.File(h5, "r") as h:
-            return bool(h.attrs.get("complete", False)) and "t" in h and h["t"].shape[0] > 0
+            return bool(h.attrs.get("complete", False)) and recorded_time(h).shape[0] > 0
     except (OSError, KeyError):
         return False
 

@@ -81,6 +81,29 @@ def pressure_columns(tanks):
             "pressure_floors": [tk.impact_floor_Pa for tk in tanks for _ in tk.pressure_names]}
 
 
+# what a run file records, a row per coupling step: (name in the rows, dimensions, units, what it is)
+RECORDED = (
+    ("t", ("time",), "s", "time"),
+    ("x", ("time", "dof"), "m | rad", "the ship's motion at the reference point: m for surge, sway, heave; "
+                                      "rad for roll, pitch, yaw"),
+    ("eta", ("time",), "m", "wave elevation at the origin"),
+    ("tank_load", ("time", "tank", "dof"), "N | N m", "each tank's load on the ship about the reference point, "
+                                                      "in excess of the frozen liquid's"),
+    ("probes", ("time", "probe"), "m", "the tanks' free-surface probes"),
+    ("pressure", ("time", "pressure_probe"), "Pa", "wall pressure relative to the gas at the tank roof's centre"),
+    ("pressure_max", ("time", "pressure_probe"), "Pa", "the largest sub-step wall pressure since the last row"),
+    ("pressure_wet", ("time", "pressure_probe"), "1", "the largest liquid volume fraction of the probe's cell over "
+                                                      "the sub-steps since the last row"),
+)
+FILE_NAMES = {"t": "time"}       # the rows' "t" is the file's time dimension
+
+
+def recorded_time(h5):
+    """The time dataset of an open run file ("time"; "t" in files written before the axes were
+    named dimensions)."""
+    return h5["time"] if "time" in h5 else h5["t"]
+
+
 def refuse_overwrite(path, inputs):
     """InputError if `path` holds another run (one whose recorded inputs differ from these) or a file
     that is not a run of this tool; a damaged or empty file, or the same run, may be written over."""
@@ -135,20 +158,27 @@ class RunRecorder:
                 h.attrs["pressure_impact_floor_Pa"] = np.asarray(self.pressure_floors, float)
                 for k, v in (inputs or {}).items():
                     h.attrs[f"input_{k}"] = v
-                nt, npb = max(len(self.tank_names), 1), max(len(self.probe_names), 1)
-                npp = max(len(self.pressure_names), 1)
-                for name, shape, units in (("t", (), "s"), ("x", (6,), "m | rad (surge, sway, heave, roll, pitch, yaw)"),
-                                           ("eta", (), "m, wave elevation at the origin"),
-                                           ("tank_load", (nt, 6),
-                                            "N | N m, excess over the frozen liquid, about the reference point"),
-                                           ("probes", (npb,), "m"),
-                                           ("pressure", (npp,), "Pa, relative to the gas at the tank roof's centre"),
-                                           ("pressure_max", (npp,), "Pa, the largest sub-step value since the last row"),
-                                           ("pressure_wet", (npp,), "1, the largest liquid volume fraction of the "
-                                                                    "probe's cell over the sub-steps since the last row")):
-                    ds = h.create_dataset(name, shape=(0,) + shape, maxshape=(None,) + shape, dtype=float,
-                                          chunks=(1024,) + shape)
+                # the axes as named dimensions (HDF5 dimension scales, which netCDF reads): the file
+                # opens as one labelled dataset, xarray.open_dataset(path); a model without tanks or
+                # probes keeps one unnamed column, as the rows do
+                axes = {"dof": list(DOFS), "tank": self.tank_names or [""], "probe": self.probe_names or [""],
+                        "pressure_probe": self.pressure_names or [""]}
+                scales = {}
+                for dim, names in axes.items():
+                    scales[dim] = h.create_dataset(dim, data=np.array([n.encode() for n in names]))
+                    scales[dim].make_scale(dim)
+                for name, dims, units, long_name in RECORDED:
+                    shape = tuple(len(axes[d]) for d in dims[1:])
+                    ds = h.create_dataset(FILE_NAMES.get(name, name), shape=(0,) + shape, maxshape=(None,) + shape,
+                                          dtype=float, chunks=(1024,) + shape)
                     ds.attrs["units"] = units
+                    ds.attrs["long_name"] = long_name
+                h["time"].make_scale("time")
+                scales["time"] = h["time"]
+                for name, dims, _, _ in RECORDED[1:]:          # every row but the time itself
+                    ds = h[FILE_NAMES.get(name, name)]
+                    for k, dim in enumerate(dims):
+                        ds.dims[k].attach_scale(scales[dim])
 
     def add(self, t, x, eta, tank_loads, probes, pressure=(), pressure_max=(), pressure_wet=()):
         self.rows["t"].append(t)
@@ -187,7 +217,7 @@ class RunRecorder:
         with h5py.File(self.path, "a") as h:
             for name, rows in self.rows.items():
                 if n > self._written:
-                    ds = h[name]
+                    ds = h[FILE_NAMES.get(name, name)]
                     ds.resize(n, axis=0)
                     ds[self._written:n] = np.asarray(rows[self._written:n])
             h.attrs["complete"] = complete
