@@ -21,16 +21,13 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
+from cell_step import DT, W, roll  # noqa: E402  (the same forced roll as the cell-step benchmark)
 from record import commit, header  # noqa: E402
 
-from vof2d import Tank, TankMotion  # noqa: E402
+from vof2d import Tank  # noqa: E402
 from vof2d.checks import harmonic_fit  # noqa: E402
 
-W, AMP, DT, START = 0.6, np.radians(2.0), 0.1, 3.0
-
-
-def roll(t):
-    return TankMotion(phi=AMP * np.sin(W * t), phi_dot=AMP * W * np.cos(W * t), phi_ddot=-AMP * W * W * np.sin(W * t))
+START = 3.0
 
 
 def measure(fill, cfl, duration):
