@@ -19,7 +19,8 @@ from hybrid.analysis.rao import window_fits
 from hybrid.input.case import load_case
 from hybrid.model.setup import Setup
 from hybrid.model.waves import RegularWave
-from hybrid.timedomain.simulate import CoupledRun
+from hybrid.timedomain.coupled import CoupledRun
+from hybrid.timedomain.simulation import run_for
 
 ROOT = Path(__file__).parents[1]
 
@@ -58,11 +59,11 @@ def main():
             tk.advance = timed
         run = CoupledRun(setup.ship, tanks, wave, dt)
         t0 = time.perf_counter()
-        h = run.run(duration)
+        h, _ = run_for(run, duration)
         wall = time.perf_counter() - t0
-        roll = math.degrees(abs(window_fits(h["t"], h["x"], w, 5)[0][3])) / args.amplitude
+        roll = math.degrees(abs(window_fits(h["time"], h["x"], w, 5)[0][3])) / args.amplitude
         share = f"{100 * spent[0] / wall:.0f} %" if tanks else "-"
-        print(f"{model:8s} {dt:7.4f} {len(h['t']) - 1:6d} {wall:9.1f} {wall / duration:8.3f} {roll:13.4f} {share:>10s}",
+        print(f"{model:8s} {dt:7.4f} {len(h['time']) - 1:6d} {wall:9.1f} {wall / duration:8.3f} {roll:13.4f} {share:>10s}",
               flush=True)
 
 

@@ -16,7 +16,7 @@ import h5py
 sys.path.insert(0, str(Path(__file__).parent))
 from record import commit, header  # noqa: E402
 
-from hybrid.timedomain.simulate import recorded_time  # noqa: E402
+from hybrid.timedomain.recorded import recorded_time  # noqa: E402
 
 ROOT = Path(__file__).parents[1]
 TARGET_MIN = 30.0          # issue 27: 10 x 3 h with VOF tanks for one filling on 2 cores

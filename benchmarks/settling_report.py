@@ -11,7 +11,7 @@ import numpy as np
 
 from hybrid.analysis.rao import harmonic_fit, responding, window_fits
 from hybrid.analysis.settling import read, stop_at
-from hybrid.timedomain.simulate import recorded_time
+from hybrid.timedomain.recorded import recorded_time
 
 PERIODS = 5          # the case's fit_periods
 OLD_TOL = 0.01

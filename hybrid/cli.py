@@ -64,10 +64,9 @@ def cmd_tank(args):
     except TankError as e:
         print(f"error: {e}; results up to the failure are in {out}", file=sys.stderr)
         return 1
-    v, cols = result["rows"], result["columns"]
+    ds = result["dataset"]
     print(f"liquid volume drift {abs(t.liquid_volume() - t.volume0) / t.volume0:.2e}, "
-          f"max |F_h| {abs(v[:, cols.index('Fh_N_per_m')]).max():.4g} N/m, "
-          f"max |M| {abs(v[:, cols.index('M_Nm_per_m')]).max():.4g} N m/m")
+          f"max |F_h| {float(abs(ds.horizontal_force).max()):.4g} N/m, max |M| {float(abs(ds.moment).max()):.4g} N m/m")
     for s in result["impacts"]:
         print(s.line())
     if args.plot:
@@ -100,8 +99,8 @@ def _run_path(args, case, spec):
 def cmd_run(args):
     from hybrid.model.setup import filling, plane_for_heading
     from hybrid.studies.sweep import RunSpec
+    from hybrid.timedomain.recorded import refuse_overwrite
     from hybrid.timedomain.runs import duration_limits, run_regular
-    from hybrid.timedomain.simulate import refuse_overwrite
 
     case = load_case(args.case)
     model = _model(args, case)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from hybrid.cli import main
+from hybrid.timedomain.recorded import axis_labels
 
 ROOT = Path(__file__).parents[1]
 
@@ -71,7 +72,7 @@ def test_run_writes_history_and_plot(coarse_fpso, tmp_path, capsys):
     assert "roll" in text and "deg/m" in text and "settled: its last windows agree" in text
     with h5py.File(out) as h:
         assert h.attrs["input_omega_rad_s"] == 0.6 and h["time"].shape[0] == h["x"].shape[0] > 1000
-        assert h.attrs["probes"] == "aft_eta_port_m,aft_eta_aft_m,fore_eta_port_m,fore_eta_aft_m"
+        assert axis_labels(h, "probe") == ["aft_eta_port_m", "aft_eta_aft_m", "fore_eta_port_m", "fore_eta_aft_m"]
     assert out.with_suffix(".png").exists()
 
 
@@ -210,7 +211,7 @@ def test_run_with_vof_tanks_records_pressures_and_animates(coarse_fpso, tmp_path
     assert "aft_p1: peak" in printed and "fore_p7: peak" in printed
     assert re.search(r"aft_p7: peak [^;]*; never wet, no impacts", printed)
     with h5py.File(out) as h:
-        names = h.attrs["pressure_probes"].split(",")
+        names = axis_labels(h, "pressure_probe")
         assert names[:2] == ["aft_p1", "aft_p2"] and len(names) == 14
         assert h["pressure"].attrs["units"].startswith("Pa") and h["pressure"].shape == h["pressure_max"].shape
         p0 = h["pressure"][0]

@@ -130,6 +130,18 @@ def test_collide_cli_writes_table_and_resumes(tmp_path, capsys):
     assert len(csv) == 4
     assert (tmp_path / "energy_ratio_linear.png").exists()
     assert (tmp_path / "force_S1-V4_N1-V4_linear.png").exists()
+    # each test's file is one labelled dataset (the runs' one writer), the same numbers read back
+    import xarray as xr
+
+    from hybrid.collision.report import load_result
+
+    (path,) = tmp_path.glob("S1-V4_linear_*.h5")
+    res = load_result(path)
+    with xr.open_dataset(path) as ds:
+        assert ds.force.dims == ("time",) and ds.force.attrs["units"] == "N" and ds.time.attrs["units"] == "s"
+        assert ds.slosh.dims == ("time", "slosh_column") and list(ds.slosh_column.values) == list(res.slosh_names)
+        assert np.array_equal(ds.penetration.values, res.penetration) and np.array_equal(ds.slosh.values, res.slosh)
+        assert ds.attrs["complete"] == 1 and ds.E_D.values[-1] == res.deformation_energy > 0
     capsys.readouterr()
     assert main(args) == 0
     assert "3 test(s) read back" in capsys.readouterr().out

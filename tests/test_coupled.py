@@ -10,8 +10,9 @@ from hybrid.model.setup import Setup, frequency_domain
 from hybrid.model.ship import Ship
 from hybrid.model.tanks import TankGeometry
 from hybrid.model.waves import RegularWave
+from hybrid.timedomain.coupled import CoupledRun
 from hybrid.timedomain.runs import run_regular
-from hybrid.timedomain.simulate import CoupledRun
+from hybrid.timedomain.simulation import run_for
 
 OMEGAS = np.array([0.3, 0.4, 0.45, 0.5, 0.55, 0.6, 0.7, 0.8, 1.0, 1.2])
 BEAM = (1, 2, 3)                       # sway, heave, roll
@@ -126,8 +127,8 @@ def test_roll_free_decay_period_and_energy(coarse_fpso):
     x0[3] = math.radians(2.0)
     dt = 0.05
     run = CoupledRun(ship, [], None, dt, x0=x0)
-    h = run.run(8 * 2 * np.pi / wn)
-    t, roll = h["t"], h["x"][:, 3]
+    h, _ = run_for(run, 8 * 2 * np.pi / wn)
+    t, roll = h["time"], h["x"][:, 3]
     up = np.nonzero((roll[:-1] < 0) & (roll[1:] >= 0))[0]
     tc = t[up] - roll[up] * dt / (roll[up + 1] - roll[up])
     period = np.mean(np.diff(tc))
@@ -158,15 +159,15 @@ def test_vof_tanks_stable_and_close_to_linear_at_small_amplitude(coarse_fpso, fi
             T = 2 * np.pi / w
             wave = RegularWave(amp, w, 90.0, 3 * T).bind(db)
             run = CoupledRun(setup.ship, setup.tanks(), wave, setup.time_step(w))
-            h = run.run(max(30 * roll_period, 30 * T))
+            h, simulation = run_for(run, max(30 * roll_period, 30 * T))
             assert np.all(np.isfinite(h["x"]))
-            result[model] = abs(window_fits(h["t"], h["x"], w, 5)[0][3])
+            result[model] = abs(window_fits(h["time"], h["x"], w, 5)[0][3])
             # the run's cost record: its parts are measured inside its wall time, the sub-steps are the tanks'
-            cost = run.timing_attrs()
+            cost = simulation.cost()
             parts = cost["time_tanks_s"] + cost["time_ship_s"] + cost["time_record_s"]
             assert 0.0 < parts <= cost["wall_time_s"]
             if model == "vof":
-                assert cost["vof_substeps"] == sum(tk.tank.steps for tk in run.tanks) >= len(h["t"]) - 1
+                assert cost["vof_substeps"] == sum(tk.tank.steps for tk in run.tanks) >= len(h["time"]) - 1
             else:
                 assert "vof_substeps" not in cost
         assert abs(result["vof"] / result["linear"] - 1.0) < 0.03, (fill, w, result)
@@ -236,14 +237,14 @@ def test_a_run_started_on_the_frequency_domain_solution_is_periodic_at_once(coar
         warm = run_regular(setup, w, start="periodic")
         assert warm.settled and warm.duration == pytest.approx(10 * T, abs=0.2)
         h = warm.history
-        first = h["t"] <= 5 * T + 1e-9
-        x_first = np.array([harmonic_fit(h["t"][first], h["x"][first, i], w) for i in range(6)])
+        first = h["time"] <= 5 * T + 1e-9
+        x_first = np.array([harmonic_fit(h["time"][first], h["x"][first, i], w) for i in range(6)])
         assert abs(x_first[3] - fd[3]) < 0.005 * peak, (w, abs(x_first[3] - fd[3]) / peak)
         cold = run_regular(setup, w)
         h = cold.history
         ramp = case.simulation.ramp_periods * T
-        first = (h["t"] > ramp) & (h["t"] <= ramp + 5 * T + 1e-9)
-        assert abs(harmonic_fit(h["t"][first], h["x"][first, 3], w) - fd[3]) > 0.02 * peak
+        first = (h["time"] > ramp) & (h["time"] <= ramp + 5 * T + 1e-9)
+        assert abs(harmonic_fit(h["time"][first], h["x"][first, 3], w) - fd[3]) > 0.02 * peak
         assert abs(warm.rao[3] - cold.rao[3]) < 0.005 * peak
 
 
@@ -263,23 +264,23 @@ def test_vof_sections_started_on_the_frequency_domain_solution(coarse_fpso):
         r = run_regular(vof, w, amplitude=0.1, start="periodic", max_duration=10 * T)
         h = r.history
         assert np.any(np.abs(h["probes"][0]) > 1e-4)              # the surface is not level at t = 0
-        first = h["t"] <= 5 * T + 1e-9
-        roll = harmonic_fit(h["t"][first], h["x"][first, 3], w) / 0.1
+        first = h["time"] <= 5 * T + 1e-9
+        roll = harmonic_fit(h["time"][first], h["x"][first, 3], w) / 0.1
         fd = frequency_domain(lin, [w])[0][3]
         assert abs(roll - fd) < 0.03 * peak, (w, abs(roll - fd) / peak)
 
 
 def test_the_sections_advanced_side_by_side_give_the_same_run_to_the_bit(coarse_fpso, monkeypatch):
-    """Two VOF sections (24 x 17, 18 %) advanced on two threads (hybrid.timedomain.simulate.TANK_THREADS)
+    """Two VOF sections (24 x 17, 18 %) advanced on two threads (hybrid.timedomain.coupled.TANK_THREADS)
     and one after the other: the same motions, loads and probes, bit for bit (the sections share
     nothing over a coupling step)."""
-    from hybrid.timedomain import simulate
+    from hybrid.timedomain import coupled
 
     case, db = coarse_fpso
     vof = Setup.build(case, fill=0.18, model="vof", db=db, vof_cells=(24, 17))
     runs = {}
     for threads in (1, 2):
-        monkeypatch.setattr(simulate, "TANK_THREADS", threads)
+        monkeypatch.setattr(coupled, "TANK_THREADS", threads)
         r = run_regular(vof, 0.6, start="periodic", max_duration=30.0)
         runs[threads] = r.history
     assert len(vof.tanks()) == 2

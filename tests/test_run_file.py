@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from hybrid.model.setup import Setup
+from hybrid.timedomain.recorded import recorded_time
 from hybrid.timedomain.runs import run_regular
-from hybrid.timedomain.simulate import recorded_time
 
 
 @pytest.fixture(scope="module")
@@ -28,10 +28,16 @@ def test_xarray_reads_a_stored_coupled_run_on_named_dimensions(vof_run):
         assert list(ds.dof.values) == ["surge", "sway", "heave", "roll", "pitch", "yaw"]
         assert list(ds.tank.values) == ["aft", "fore"]
         assert ds.time.attrs["units"] == "s" and ds.pressure.attrs["units"] == "Pa" and ds.eta.attrs["units"] == "m"
-        assert np.array_equal(ds.time.values, h["t"]) and ds.time.size > 20
+        assert np.array_equal(ds.time.values, h["time"]) and ds.time.size > 20
         assert np.array_equal(ds.x.sel(dof="roll").values, h["x"][:, 3])
         assert np.array_equal(ds.tank_load.sel(tank="fore").values, h["tank_load"][:, 1])
         assert ds.attrs["input_omega_rad_s"] == 0.6 and ds.attrs["input_tank_model"] == "vof"
+        # the record in memory is the same dataset, on the same dimensions and with the same units
+        mem = res.dataset
+        for name in ("x", "eta", "tank_load", "probes", "pressure", "pressure_max", "pressure_wet"):
+            assert mem[name].dims == ds[name].dims and mem[name].attrs["units"] == ds[name].attrs["units"], name
+            assert np.array_equal(mem[name].values, ds[name].values), name
+        assert list(mem.probe.values) == list(ds.probe.values) and mem.attrs["cpu_time_s"] > 0
 
 
 def test_a_run_file_from_before_the_named_dimensions_is_still_read(tmp_path):

@@ -111,10 +111,10 @@ def test_the_design_wave_gives_its_target_through_the_linear_time_domain():
     target = math.radians(3.0)
     t0, h, peak, _ = run_design_wave(setup, sea, 3, target)
     assert peak == pytest.approx(target, rel=0.02)
-    k = int(np.argmax(np.abs(h["x"][:, 3]) * (np.abs(h["t"] - t0) <= 12.0)))
-    assert abs(h["t"][k] - t0) <= 0.1 * 12.0
+    k = int(np.argmax(np.abs(h["x"][:, 3]) * (np.abs(h["time"] - t0) <= 12.0)))
+    assert abs(h["time"][k] - t0) <= 0.1 * 12.0
     # away from t0 the group is small: a focused wave, not a steady sea
-    early = np.abs(h["t"] - 0.5 * t0) <= 12.0
+    early = np.abs(h["time"] - 0.5 * t0) <= 12.0
     assert np.max(np.abs(h["x"][early, 3])) < 0.5 * target
 
 

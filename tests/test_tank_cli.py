@@ -5,6 +5,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+import xarray as xr
 
 from hybrid.cli import main
 from hybrid.input.case import CaseError
@@ -31,12 +32,17 @@ def test_run_writes_csv_hdf5_and_plot(tmp_path):
         rows = list(csv.reader(f))
     assert rows[0] == ["t_s", "eta_1_m", "eta_2_m", "Fh_N_per_m", "Fv_N_per_m", "M_Nm_per_m"]
     assert len(rows) == 1 + 50
-    with h5py.File(out) as h:
-        series = h["series"][()]
-        assert series.shape == (50, 6) and "units" in h["series"].attrs
-        vol = h["liquid_volume"][()]
+    # the file is one labelled dataset on named dimensions, its rows the CSV's to the printed digits
+    with xr.open_dataset(out) as ds:
+        assert dict(ds.sizes) == {"time": 50, "probe": 2, "pressure_probe": 1, "x": 20, "y": 14, "snapshot_time": 10}
+        assert ds.eta.dims == ("time", "probe") and ds.eta.attrs["units"] == "m"
+        assert list(ds.probe.values) == ["eta_1", "eta_2"] and list(ds.probe_x.values) == [-0.45, 0.45]
+        assert ds.volume_fraction.dims == ("snapshot_time", "x", "y") and ds.time.attrs["units"] == "s"
+        vol = ds.liquid_volume.values
         assert np.max(np.abs(vol - vol[0])) < 1e-10 * vol[0]
-        assert h.attrs["input_toml"].startswith("# The reference sway tank")
+        assert ds.attrs["input_toml"].startswith("# The reference sway tank") and ds.attrs["complete"]
+        series = np.column_stack([ds.time, ds.eta, ds.horizontal_force, ds.vertical_force, ds.moment])
+    np.testing.assert_allclose(series, np.array(rows[1:], float), rtol=1e-8, atol=1e-12)
     # the tank sways left first (x = A sin wt): the liquid is left behind and pushes the left wall
     assert np.allclose(series[:, 0], np.arange(1, 51) * 0.01)
     assert series[:, 4].mean() == pytest.approx(-(1000 * 0.35 + 0.35) * 9.81, rel=1e-3)
@@ -67,10 +73,12 @@ def test_pressure_probes_in_csv_and_hdf5_read_the_hydrostatic_pressure_at_rest(t
     assert np.all(np.abs(data[:, 6:10] - exact) <= 1e-6 * exact)
     assert np.all(np.abs(data[:, 10:14] - exact) <= 1e-6 * exact)
     np.testing.assert_array_equal(data[:, 14:], np.tile([1.0, 1.0, 1.0, 0.0], (50, 1)))
-    with h5py.File(out) as h:
-        assert h["series"].shape == (50, 18)
-        np.testing.assert_allclose(h["pressure_probes"][()], [[-0.5, 0.0], [0.5, 0.2], [0.1, 0.1], [-0.5, 0.6]])
-        assert "tank coordinates" in h["pressure_probes"].attrs["units"]
+    with xr.open_dataset(out) as ds:
+        assert ds.pressure.shape == ds.pressure_max.shape == ds.pressure_wet.shape == (50, 4)
+        np.testing.assert_allclose(ds.pressure.values, data[:, 6:10], rtol=1e-8)
+        np.testing.assert_allclose(np.column_stack([ds.pressure_probe_x, ds.pressure_probe_y]),
+                                   [[-0.5, 0.0], [0.5, 0.2], [0.1, 0.1], [-0.5, 0.6]])
+        assert ds.pressure_probe_x.attrs["units"] == "m" and ds.pressure.attrs["units"] == "Pa"
     assert (tmp_path / "run.png").exists()
 
 
@@ -111,7 +119,7 @@ def test_a_failed_run_keeps_what_it_wrote(tmp_path, monkeypatch):
     with pytest.raises(TankError):
         run_tank(spec, tmp_path / "r.h5", tmp_path / "r.csv", progress=False)
     with h5py.File(tmp_path / "r.h5") as h:
-        assert h["series"].shape[0] == 20
+        assert h["time"].shape[0] == h["eta"].shape[0] == 20 and not h.attrs["complete"]
     assert len((tmp_path / "r.csv").read_text().splitlines()) == 21
 
 

@@ -5,11 +5,12 @@ from __future__ import annotations
 
 import json
 import logging
-import os
 from pathlib import Path
 
 import h5py
 import numpy as np
+
+from hybrid.timedomain.history import History, Series, labels
 
 from .case import dry_twin
 from .run import CollisionResult
@@ -30,31 +31,40 @@ def result_file(out, case, test, model, duration=None):
     return words, prov, Path(out) / f"{words}_{prov.key}.h5"
 
 
+def _series():
+    units = dict(SERIES)
+    longs = {"time": "time from the start of the test", "force": "contact force", "penetration": "penetration of the bulb",
+             "E_D": "work of the contact force over the penetration", "u_striking": "the striking ship's surge speed",
+             "u_struck": "the struck ship's sway speed",
+             "energy": "ships, liquid, springs, E_D and the sloshing dissipation",
+             "momentum": "along the striking ship's initial course"}
+    return tuple(Series(FILE_NAMES.get(n, n), ("time",), units[n], longs[FILE_NAMES.get(n, n)]) for n, _ in SERIES) + (
+        Series("slosh", ("time", "slosh_column"), "m", "the sloshing modes' displacements (linear tanks) or the "
+                                                       "sections' free-surface probes (vof)"),)
+
+
+FILE_NAMES = {"t": "time"}         # the result's t is the file's time dimension
+
+
 def save_result(path, res: CollisionResult, inputs: dict, prov):
-    path = Path(path)
-    tmp = path.with_suffix(".h5.part")
-    with h5py.File(tmp, "w") as h:
-        h.attrs["format"] = "shipslosh-collision"
-        h.attrs["complete"] = True
-        h.attrs["row"] = json.dumps(res.row(), default=float)
-        h.attrs["E_K0_J"] = res.E_K0
-        h.attrs["minorsky"] = res.minorsky
-        h.attrs["settings"] = json.dumps(res.settings, default=float)
-        h.attrs["provenance"] = json.dumps(prov.to_json())
-        for k, v in inputs.items():
-            h.attrs[f"input_{k}"] = v
-        for name, unit in SERIES:
-            ds = h.create_dataset(name, data=getattr(res, name))
-            ds.attrs["units"] = unit
-        ds = h.create_dataset("slosh", data=res.slosh)
-        ds.attrs["columns"] = ",".join(res.slosh_names)
-        ds.attrs["units"] = "m"
-    os.replace(tmp, path)
+    """The test's time histories through the runs' one writer (hybrid.timedomain.history), written
+    whole as PATH.part and renamed, so xarray.open_dataset(path) reads a finished test."""
+    history = History(path, "shipslosh-collision", _series(), (labels("slosh_column", res.slosh_names),),
+                      inputs=inputs, atomic=True,
+                      attrs={"row": json.dumps(res.row(), default=float), "E_K0_J": res.E_K0, "minorsky": res.minorsky,
+                             "settings": json.dumps(res.settings, default=float),
+                             "provenance": json.dumps(prov.to_json())})
+    slosh = np.asarray(res.slosh, float).reshape(len(res.t), -1)
+    for k in range(len(res.t)):
+        history.add("time", **{FILE_NAMES.get(n, n): getattr(res, n)[k] for n, _ in SERIES},
+                    slosh=slosh[k] if slosh.shape[1] else np.zeros(1))
+    history.flush(complete=True)
 
 
 def load_result(path) -> CollisionResult | None:
     """A finished test's result, or None if the file is missing or incomplete (a damaged file:
-    with a one-line warning)."""
+    with a one-line warning). Files written before the one writer (time as "t", the slosh
+    columns' names in an attribute) read too."""
     path = Path(path)
     if not path.exists():
         return None
@@ -63,9 +73,13 @@ def load_result(path) -> CollisionResult | None:
             if not h.attrs.get("complete", False):
                 return None
             row = json.loads(h.attrs["row"])
-            data = {name: h[name][...] for name, _ in SERIES}
-            slosh = h["slosh"][...]
-            names = tuple(x for x in h["slosh"].attrs["columns"].split(",") if x)
+            data = {name: h[FILE_NAMES.get(name, name) if FILE_NAMES.get(name, name) in h else name][...]
+                    for name, _ in SERIES}
+            if "slosh_column" in h:
+                names = tuple(n.decode() for n in h["slosh_column"][()] if n)
+            else:
+                names = tuple(x for x in h["slosh"].attrs["columns"].split(",") if x)
+            slosh = h["slosh"][...][:, :len(names)]
             return CollisionResult(row["test"], row["tank_model"], float(h.attrs["E_K0_J"]), float(h.attrs["minorsky"]),
                                    slosh=slosh, slosh_names=names, settings=json.loads(h.attrs["settings"]), **data)
     except (OSError, KeyError, ValueError) as e:

@@ -4,7 +4,7 @@ The contact force is evaluated at every stage from the ships' positions (the pap
 over the step); the foam's deepest crush is updated after each accepted step. With VOF tanks
 the ships advance in fixed coupling steps: predict with the tank loads extrapolated, advance
 the tank sections under the predicted motion, re-integrate the step with the loads going
-linearly from the old to the new (as hybrid.timedomain.simulate does for the seakeeping runs).
+linearly from the old to the new (as hybrid.timedomain.coupled does for the seakeeping runs).
 """
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ import numpy as np
 from scipy.integrate import RK45
 
 from hybrid.input.case import TANK_MODELS as MODELS
-from hybrid.timedomain.simulate import coupling_step
+from hybrid.timedomain.coupled import coupling_step
 
 from .contact import FoamContact
 from .ships import ShipBody, cross, rotation

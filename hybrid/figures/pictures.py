@@ -158,7 +158,7 @@ def plot_pressures(png, history, title="", settled_from=None):
     tank_of = [n.rsplit("_", 1)[0] for n in names]
     tanks = list(dict.fromkeys(tank_of))
     fig, axes = plt.subplots(len(tanks), 1, figsize=(9, 2.8 * len(tanks)), sharex=True, squeeze=False)
-    t = history["t"]
+    t = history["time"]
     for ax, tank in zip(axes[:, 0], tanks):
         mine = [i for i, n in enumerate(tank_of) if n == tank]
         top = max(float(np.max(np.abs(history["pressure_max"][:, i]))) for i in mine)

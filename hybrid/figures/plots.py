@@ -107,7 +107,7 @@ def plot_raos(path, curves, heading_deg, marks=(), title="", dofs=None):
 
 def plot_run(path, h, title=""):
     """Time histories of one coupled run: wave, sway, heave, roll, and the tanks' excess roll moment."""
-    t = h["t"]
+    t = h["time"]
     fig, axes = plt.subplots(4, 1, figsize=(8, 8), sharex=True)
     axes[0].plot(t, h["eta"], lw=0.8)
     axes[0].set_ylabel("wave (m)")

@@ -20,7 +20,7 @@ import numpy as np
 
 from hybrid.analysis.extremes import COLUMNS, statistics
 from hybrid.analysis.rao import ROTATIONS
-from hybrid.timedomain.simulate import recorded_time
+from hybrid.timedomain.recorded import axis_labels, recorded_time
 from irf import DOFS
 
 from .sweep import SeaStateSpec, run_sweep
@@ -69,10 +69,10 @@ def read_records(run_dir, specs, results):
                 v = np.degrees(x[:, i]) if i in ROTATIONS else x[:, i]
                 series.setdefault(f"{d}_{UNITS[d]}", []).append(v)
                 units[f"{d}_{UNITS[d]}"] = UNITS[d]
-            for k, name in enumerate(filter(None, h.attrs["probes"].split(","))):
+            for k, name in enumerate(axis_labels(h, "probe")):
                 series.setdefault(name, []).append(h["probes"][keep, k])
                 units[name] = "m"
-            pnames = list(filter(None, h.attrs["pressure_probes"].split(",")))
+            pnames = axis_labels(h, "pressure_probe")
             for k, name in enumerate(pnames):
                 series.setdefault(f"{name}_Pa", []).append(h["pressure"][keep, k])
                 units[f"{name}_Pa"] = "Pa"

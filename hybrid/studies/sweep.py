@@ -248,7 +248,7 @@ def _complete_histories(h5):
     """Whether h5 is a readable run file its run finished writing (attribute complete)."""
     import h5py
 
-    from hybrid.timedomain.simulate import recorded_time
+    from hybrid.timedomain.recorded import recorded_time
 
     try:
         with h5py.File(h5, "r") as h:
@@ -305,11 +305,11 @@ def _ignore_interrupt():
 
     from threadpoolctl import threadpool_limits
 
-    from hybrid.timedomain import simulate
+    from hybrid.timedomain import coupled
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)     # the client's terminate() ends a worker at once
-    simulate.TANK_THREADS = 1                         # the cores are the pool's processes, whatever the environment
+    coupled.TANK_THREADS = 1                         # the cores are the pool's processes, whatever the environment
     # and BLAS's threads too: two workers each spinning two OpenBLAS threads on 2 cores ran a sea
     # state's 2,600-component wave force 3.4 times slower than one worker alone
     threadpool_limits(1, user_api="blas")
@@ -317,9 +317,9 @@ def _ignore_interrupt():
 
 def _run_on_dask_worker(case_path, spec, run_dir, prov):
     """run_one on a Dask worker, its tanks one after the other: the worker's threads are the cores."""
-    from hybrid.timedomain import simulate
+    from hybrid.timedomain import coupled
 
-    simulate.TANK_THREADS = 1
+    coupled.TANK_THREADS = 1
     return run_one(case_path, spec, run_dir, prov)
 
 

@@ -43,18 +43,17 @@ def run_design_wave(setup, sea, dof, target, *, heading_deg=90.0, path=None):
     from hybrid.model.setup import plane_for_heading
     from hybrid.model.waves import ComponentWave
 
-    from .simulate import CoupledRun, RunRecorder, pressure_columns, probe_names
+    from .coupled import CoupledRun
+    from .recorded import RunRecorder
+    from .simulation import run_for
 
     w, c, t0 = design_wave(setup, sea, dof, target, heading_deg)
     wave = ComponentWave(w, c, heading_deg, ramp_time=2 * sea.peak_period).bind(setup.ship.database)
     tanks = setup.tanks(plane_for_heading(heading_deg))
-    rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks),
-                      {"design_wave": sea.words(), "dof": dof, "target": target, **setup.inputs()},
-                      **pressure_columns(tanks))
-    run = CoupledRun(setup.ship, tanks, wave, setup.case.simulation.max_dt, memory=setup.case.simulation.memory,
-                     recorder=rec)
-    h = run.run(t0 + AFTER_PERIODS * sea.peak_period)
-    near = np.abs(h["t"] - t0) <= sea.peak_period
+    rec = RunRecorder(path, tanks, {"design_wave": sea.words(), "dof": dof, "target": target, **setup.inputs()})
+    run = CoupledRun(setup.ship, tanks, wave, setup.case.simulation.max_dt, memory=setup.case.simulation.memory)
+    h, simulation = run_for(run, t0 + AFTER_PERIODS * sea.peak_period, rec)
+    near = np.abs(h["time"] - t0) <= sea.peak_period
     peak = float(np.max(np.abs(h["x"][near, dof])))
-    rec.flush(complete=True, **run.timing_attrs())
-    return t0, h, peak, run.cpu_time
+    rec.flush(complete=True, **simulation.cost())
+    return t0, h, peak, simulation.cpu_time

@@ -29,7 +29,7 @@ class RegularResult:
     duration: float
     wall_time: float
     history: dict | None = None
-    cost: dict | None = None         # CoupledRun.timing_attrs(): CPU time, where the wall time went
+    cost: dict | None = None         # Simulation.cost(): CPU time, where the wall time went
     spec: dict | None = None         # the sweep's RunSpec as a dict, once the run is stored
     provenance: dict | None = None   # hybrid.studies.provenance.Provenance.to_json(), once stored
     implausible: str | None = None   # why the motion is beyond what linear theory allows (rao.implausible)
@@ -90,6 +90,13 @@ class RegularResult:
         return (f"still growing, {100 * self.growth_per_period:+.2f} % per wave period: no steady answer yet, "
                 f"the last window's roll given{mode}")
 
+    @property
+    def dataset(self):
+        """The run's time histories as one xarray.Dataset on named dimensions (time, dof, tank, probe,
+        pressure_probe), units as attributes: `result.dataset.x.sel(dof="roll")`. A record read back
+        from a sweep carries none: open its .h5 with xarray.open_dataset."""
+        return _dataset(self)
+
     def plot(self, png, title):
         """The run's time histories (motions, wave, tank loads and probes) as a PNG; its path."""
         from hybrid.figures.plots import plot_run
@@ -109,9 +116,9 @@ class RegularResult:
         them the largest value of the transient before it."""
         if not self.pressures:
             return []
-        since = self.analysed_from if self.analysed_from is not None else self.history["t"][0]
+        since = self.analysed_from if self.analysed_from is not None else self.history["time"][0]
         settled = self.impacts(threshold, since=since)
-        early = self.impacts(threshold, until=since) if since > self.history["t"][0] else [None] * len(settled)
+        early = self.impacts(threshold, until=since) if since > self.history["time"][0] else [None] * len(settled)
         part = "the settled part" if self.settled else "the last two windows (not settled)"
         out = [f"pressure probes over {part}, t >= {since:.1f} s:"]
         for s, e in zip(settled, early):
@@ -120,10 +127,19 @@ class RegularResult:
         return out
 
 
+def _dataset(rec):
+    from .recorded import as_dataset
+
+    if rec.history is None:
+        raise ValueError("this record carries no time histories (a stored run's are in its .h5: open it with "
+                         "xarray.open_dataset)")
+    return as_dataset(rec.history, {k: v for k, v in (rec.cost or {}).items()})
+
+
 def _pressures(h):
     """{probe name: (t s, value Pa, peak Pa)} of the VOF tanks' pressure probes (names TANK_pN)."""
     h = h or {}
-    return {n: (h["t"], h["pressure"][:, i], h["pressure_max"][:, i]) for i, n in enumerate(h.get("pressure_names", []))}
+    return {n: (h["time"], h["pressure"][:, i], h["pressure_max"][:, i]) for i, n in enumerate(h.get("pressure_names", []))}
 
 
 def _impacts(h, threshold=None, since=None, until=None):
@@ -135,7 +151,7 @@ def _impacts(h, threshold=None, since=None, until=None):
     names = h.get("pressure_names", [])
     if not names:
         return []
-    t = np.asarray(h["t"])
+    t = np.asarray(h["time"])
     keep = (t >= (-np.inf if since is None else since - 1e-9)) & (t < (np.inf if until is None else until - 1e-9))
     wet = h.get("pressure_wet")
     return impact_statistics(t[keep], h["pressure_max"][keep], names, threshold,
@@ -151,7 +167,7 @@ class IrregularResult:
     duration: float
     wall_time: float
     history: dict | None = None
-    cost: dict | None = None       # CoupledRun.timing_attrs()
+    cost: dict | None = None       # Simulation.cost()
     spec: dict | None = None
     provenance: dict | None = None
     implausible: str | None = None # why the motion is beyond what linear theory allows (rao.implausible)
@@ -169,6 +185,7 @@ class IrregularResult:
     cpu_time = RegularResult.cpu_time
     pressures = RegularResult.pressures
     impacts = RegularResult.impacts
+    dataset = RegularResult.dataset
 
 
 @dataclass
@@ -197,6 +214,7 @@ class SeaResult:
 
     settled = True
     cpu_time = RegularResult.cpu_time
+    dataset = RegularResult.dataset
 
 
 def _stored(rec):

@@ -1,6 +1,7 @@
 """Run drivers: one regular-wave run extended until it settles (from rest, or started on the
 frequency-domain periodic solution), and one irregular or multisine run with its cross-spectral
-RAO. Each builds its tanks from a Setup, advances the coupled ship and tanks (hybrid.timedomain.simulate),
+RAO. Each builds its tanks from a Setup, advances the coupled ship and tanks (hybrid.timedomain.coupled) in a
+Simulation with its stop rules (hybrid.timedomain.simulation),
 records the time histories and returns a record (hybrid.timedomain.results); the analysis is hybrid.analysis.rao's.
 """
 from __future__ import annotations
@@ -16,9 +17,11 @@ from hybrid.model.setup import Setup, linear_response
 from hybrid.model.tanks import build_tanks
 from hybrid.model.waves import RegularWave
 
+from .coupled import CoupledRun
 from .frames import Frames
+from .recorded import RunRecorder
 from .results import IrregularResult, RegularResult
-from .simulate import CoupledRun, RunRecorder, pressure_columns, probe_names
+from .simulation import Answered, Simulation, run_for
 
 START_DAMPING_RATIO = 0.0     # of the linear modes a VOF run starts on: the full-scale sections hardly damp
 
@@ -71,29 +74,26 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
     inputs = {"omega_rad_s": omega, "amplitude_m": amplitude, "heading_deg": heading_deg, "dt_s": dt,
               **setup.inputs(), "start": start, "max_duration_s": max_duration, "case": str(setup.case.path),
               **({"run_key": key} if key else {})}
-    rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks), inputs, **pressure_columns(tanks),
-                      frames=Frames.for_run(tanks, omega, frames) if frames else None)
-    run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, recorder=rec, periodic=periodic, loads0=loads0)
+    rec = RunRecorder(path, tanks, inputs, frames=Frames.for_run(tanks, omega, frames) if frames else None)
+    run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, periodic=periodic, loads0=loads0)
     if start == "rest":
-        duration = min(ramp + max(20 * T, 150.0), max_duration)
+        first = min(ramp + max(20 * T, 150.0), max_duration)
     else:                         # two windows: what must die out is the linear model's error alone
-        duration = min(2 * sim.fit_periods * T, max_duration)
-    while True:
-        h = run.run(duration, progress)
-        reading = settling.read(h["t"], h["x"], omega, amplitude, sim.fit_periods, since=ramp, rel=tol)
-        end = settling.stop_at(reading, limit, max_duration, ramp)
-        if reading.done or duration >= end:
-            break
-        duration = min(duration + 2 * sim.fit_periods * T, end)
+        first = min(2 * sim.fit_periods * T, max_duration)
+    answered = Answered(rec, omega, amplitude, sim.fit_periods, ramp=ramp, rel=tol, limit=limit,
+                        max_duration=max_duration, first=first, every=2 * sim.fit_periods * T)
+    simulation = Simulation(run, stops=[answered], writers=[rec], progress=progress)
+    simulation.run()
+    h, reading = rec.arrays(), answered.reading
     rao = reading.x / amplitude
-    cost = run.timing_attrs()
+    cost = simulation.cost()
     why = implausible(rao, linear_response(setup, [omega], heading_deg)[0],
                       [float(np.max(np.abs(h["x"][:, i]))) for i in (3, 4)])
     state = reading.record(amplitude)
     rec.flush(complete=True, rao_real=rao.real, rao_imag=rao.imag, implausible=why or "", **state, **cost)
-    return RegularResult(omega, amplitude, heading_deg, rao, reading.done, reading.change, float(h["t"][-1]),
-                         run.wall_time, h, cost, implausible=why, frames=rec.frames,
-                         analysed_from=max(float(h["t"][-1]) - reading.analysed_periods * T, float(h["t"][0])),
+    return RegularResult(omega, amplitude, heading_deg, rao, reading.done, reading.change, float(h["time"][-1]),
+                         simulation.wall_time, h, cost, implausible=why, frames=rec.frames,
+                         analysed_from=max(float(h["time"][-1]) - reading.analysed_periods * T, float(h["time"][0])),
                          state=reading.state, uncertainty=reading.uncertainty / amplitude, band=reading.band / amplitude,
                          growth_per_period=reading.growth_per_period,
                          nearest_mode=settling.nearest(omega, setup.free_modes(heading_deg)))
@@ -125,27 +125,26 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_de
     wave = IrregularWave(hs, tp, peak_enhancement, heading_deg, seed=seed, components=components, ramp_time=50.0,
                          spectrum=spectrum, band=band, period=period).bind(setup.ship.database)
     tanks = setup.tanks(plane)
-    rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks),
+    rec = RunRecorder(path, tanks,
                       {"hs_m": hs, "tp_s": tp, "peak_enhancement": peak_enhancement, "heading_deg": heading_deg,
                        "seed": seed, "dt_s": dt,
                        **setup.inputs(), "spectrum": spectrum, "duration_s": duration, "case": str(setup.case.path),
-                       **({"run_key": key} if key else {})},
-                      **pressure_columns(tanks))
-    run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
-    h = run.run(duration, progress)
+                       **({"run_key": key} if key else {})})
+    run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory)
+    h, simulation = run_for(run, duration, rec, progress)
     start = max(0.1 * duration, 200.0)
     if period:
-        n_per = int((h["t"][-1] - start) // period)
+        n_per = int((h["time"][-1] - start) // period)
         if n_per < 1:
             raise ValueError(f"duration {duration} s leaves no whole period of {period} s after {start:.0f} s")
-        keep = h["t"] > h["t"][-1] - n_per * period + 0.5 * dt
-        w, rao, coh, see = cross_spectral_rao(h["t"][keep], h["eta"][keep], h["x"][keep], segment=period,
+        keep = h["time"] > h["time"][-1] - n_per * period + 0.5 * dt
+        w, rao, coh, see = cross_spectral_rao(h["time"][keep], h["eta"][keep], h["x"][keep], segment=period,
                                               overlap=0.0, window="boxcar")
     else:
-        keep = h["t"] >= start
+        keep = h["time"] >= start
         seg = segment or min(1024.0, 0.25 * (duration - start))
-        w, rao, coh, see = cross_spectral_rao(h["t"][keep], h["eta"][keep], h["x"][keep], segment=seg)
-    cost = run.timing_attrs()
+        w, rao, coh, see = cross_spectral_rao(h["time"][keep], h["eta"][keep], h["x"][keep], segment=seg)
+    cost = simulation.cost()
     # the plausibility test of the regular runs, on the bins that carry the sea (elsewhere the
     # cross-spectral ratio is noise over noise)
     sea = see > 0.01 * see.max()
@@ -154,7 +153,7 @@ def run_irregular(setup: Setup, *, hs, tp=10.0, peak_enhancement=3.3, heading_de
     why = next((r for r in (implausible(a, b) for a, b in zip(rao[sea], lin)) if r), None)
     why = "; ".join(filter(None, [why, implausible(np.zeros(6), np.zeros(6), rotations)])) or None
     rec.flush(complete=True, implausible=why or "", **cost)
-    return IrregularResult(w, rao, coh, see, duration, run.wall_time, h, cost, implausible=why)
+    return IrregularResult(w, rao, coh, see, duration, simulation.wall_time, h, cost, implausible=why)
 
 
 def run_sea(setup: Setup, sea, *, heading_deg=90.0, duration=10800.0, entropy=0, index=0, path=None, progress=None,
@@ -182,25 +181,25 @@ def run_sea(setup: Setup, sea, *, heading_deg=90.0, duration=10800.0, entropy=0,
     inputs = {"sea": sea.words(), "heading_deg": heading_deg, "duration_s": duration, "seed_entropy": int(entropy),
               "seed_index": int(index), "dt_s": dt, "components": n, "band_rad_s": [lo, hi], **setup.inputs(),
               "case": str(setup.case.path), **({"run_key": key} if key else {})}
-    rec = RunRecorder(path, [tk.name for tk in tanks], probe_names(tanks), inputs, **pressure_columns(tanks))
-    run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory, recorder=rec)
+    rec = RunRecorder(path, tanks, inputs)
+    run = CoupledRun(setup.ship, tanks, wave, dt, memory=setup.case.simulation.memory)
     # BLAS on one thread: the wave force's matrix product then sums in one order, so a realisation
     # is the same to the bit in a pool worker and alone (and two threads gained 9 % for twice the CPU)
     if progress is None and path is not None:
         progress = simulated_time_file(path, dt)
     with threadpool_limits(1, user_api="blas"):
-        h = run.run(duration, progress)
-    cost = run.timing_attrs()
+        h, simulation = run_for(run, duration, rec, progress)
+    cost = simulation.cost()
     bad = implausible(np.zeros(6), np.zeros(6), [float(np.max(np.abs(h["x"][:, i]))) for i in (3, 4)])
     rec.flush(complete=True, cut_s=cut, cut_why=why, band_energy=kept, implausible=bad or "", **cost)
-    return SeaResult(duration, run.wall_time, cut, why, (lo, hi), kept, n, h, cost, implausible=bad)
+    return SeaResult(duration, simulation.wall_time, cut, why, (lo, hi), kept, n, h, cost, implausible=bad)
 
 
 PROGRESS_EVERY = 500          # steps between two writes of a run's simulated time (hybrid.studies.sea.SimulatedTime)
 
 
 def simulated_time_file(path, dt):
-    """A progress callback for CoupledRun.run that keeps PATH.progress holding the simulated seconds
+    """A progress callback for a Simulation that keeps PATH.progress holding the simulated seconds
     so far (written whole every PROGRESS_EVERY steps, never while being read: the run's HDF5 file
     is not touched by whoever watches)."""
     import os

@@ -41,12 +41,13 @@ import math
 import time
 from pathlib import Path
 
-import h5py
 import numpy as np
 
 from hybrid.input.case import CaseError, read_toml
 from vof2d import Fluid, Tank, TankMotion
 from vof2d.frame import origin_offset
+
+from .history import Fixed, History, Series, labels
 
 WATER = (1000.0, 1.0e-6)
 AIR = (1.0, 1.48e-5)
@@ -239,6 +240,44 @@ def _check_interval(interval, step, where=""):
 WRITE_EVERY_S = 1.0
 
 
+def tank_series():
+    """What a `hybrid tank` file records: a row per output time, and the volume fraction field at
+    the snapshots (the CSV holds the same rows as columns t_s, eta_<i>_m, Fh_N_per_m, Fv_N_per_m,
+    M_Nm_per_m, p_<i>_Pa, p_<i>_max_Pa, p_<i>_wet)."""
+    return (Series("time", ("time",), "s", "time"),
+            Series("eta", ("time", "probe"), "m", "free-surface elevation at the probes"),
+            Series("horizontal_force", ("time",), "N/m", "the liquid's and gas's horizontal force on the tank, tank axes"),
+            Series("vertical_force", ("time",), "N/m", "the liquid's and gas's vertical force on the tank, tank axes"),
+            Series("moment", ("time",), "N m/m", "their moment about the motion's centre"),
+            Series("pressure", ("time", "pressure_probe"), "Pa", "wall pressure relative to the gas at the roof's centre"),
+            Series("pressure_max", ("time", "pressure_probe"), "Pa", "the largest sub-step wall pressure since the "
+                                                                     "last row"),
+            Series("pressure_wet", ("time", "pressure_probe"), "1", "the largest liquid volume fraction of the probe's "
+                                                                    "cell since the last row"),
+            Series("liquid_volume", ("time",), "m^2", "liquid volume per metre of tank length"),
+            Series("kinetic_energy", ("time",), "J/m", "the fluids' kinetic energy in the tank's frame"),
+            Series("snapshot_time", ("snapshot_time",), "s", "time of a snapshot of the volume fraction"),
+            Series("volume_fraction", ("snapshot_time", "x", "y"), "1", "liquid volume fraction of each cell"))
+
+
+def tank_axes(tank, probes):
+    """The file's axes: cell centres x, y (m, tank coordinates), the probes and the pressure probes
+    (named eta_<i> and p<i>, their positions beside)."""
+    pts = np.asarray(tank.pressure_probes, float).reshape(-1, 2)
+    return (Fixed("x", ("x",), np.asarray(tank.x_c, float), "m", "cell centre, across the tank from its centre line"),
+            Fixed("y", ("y",), np.asarray(tank.y_c, float), "m", "cell centre, up from the tank's bottom"),
+            labels("probe", [f"eta_{i + 1}" for i in range(len(probes))], "free-surface probe"),
+            Fixed("probe_x", ("probe",), _or_one(probes), "m", "the probe's position across the tank"),
+            labels("pressure_probe", [f"p{i + 1}" for i in range(len(pts))], "wall pressure probe"),
+            Fixed("pressure_probe_x", ("pressure_probe",), _or_one(pts[:, 0]), "m", "the probe's position, x"),
+            Fixed("pressure_probe_y", ("pressure_probe",), _or_one(pts[:, 1]), "m", "the probe's position, y"))
+
+
+def _or_one(values):
+    a = np.asarray(values, float)
+    return a if a.size else np.zeros(1)
+
+
 def run_tank(spec, out_h5=None, out_csv=None, progress=True):
     """Run the tank case; returns the arrays written (dict). The tank marches on spec["time_step"]
     (march_step() over the run's duration if the spec has none), whatever spec["interval"] is."""
@@ -257,48 +296,14 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
     columns = (["t_s"] + [f"eta_{i + 1}_m" for i in range(len(probes))] + ["Fh_N_per_m", "Fv_N_per_m", "M_Nm_per_m"]
                + [f"p_{i + 1}_Pa" for i in range(n_p)] + [f"p_{i + 1}_max_Pa" for i in range(n_p)]
                + [f"p_{i + 1}_wet" for i in range(n_p)])
-    h5 = h5py.File(out_h5, "w") if out_h5 else None
     fcsv = open(out_csv, "w", newline="") if out_csv else None
     writer = csv.writer(fcsv) if fcsv else None
     rows, snaps, snap_t = [], [], []
-    queued, written = {}, [time.perf_counter()]       # rows not yet in the file, and when it was last written
-
-    def write_queued():
-        """The queued rows onto their datasets, one block each, and the file flushed."""
-        for d, vals in queued.items():
-            if vals:
-                n = d.shape[0]
-                d.resize(n + len(vals), axis=0)
-                d[n:] = np.asarray(vals)
-                vals.clear()
-        h5.flush()
-        written[0] = time.perf_counter()
-
+    history = History(out_h5, "shipslosh-tank", tank_series(), tank_axes(tank, probes),
+                      attrs={"input_toml": spec["source"], "time_step_s": step}, flush_every=1 << 30)
+    written = [time.perf_counter()]                  # when the file was last written
+    k = 0                                            # the next row, at (k + 1) * interval
     try:
-        if h5:
-            h5.attrs["input_toml"] = spec["source"]
-            h5.attrs["columns"] = ",".join(columns)
-            h5.attrs["time_step_s"] = step       # the march step (rows between steps' ends are interpolated)
-            ds = h5.create_dataset("series", shape=(0, len(columns)), maxshape=(None, len(columns)), chunks=True, dtype="f8")
-            ds.attrs["units"] = ("s | m (probes) | N/m, N/m, N m/m (tank axes, about the motion centre) | Pa "
-                                 "(pressure probes: value, then the largest sub-step value since the last row; "
-                                 "relative to the gas at the roof's centre) | 1 (pressure probes: the largest liquid "
-                                 "fraction of the probe's cell since the last row)")
-            for name, arr, unit in (("x_centres", tank.x_c, "m"), ("y_centres", tank.y_c, "m"),
-                                    ("probes", np.asarray(probes, float), "m"),
-                                    ("pressure_probes", tank.pressure_probes, "m (x, y), tank coordinates")):
-                h5.create_dataset(name, data=arr).attrs["units"] = unit
-            sds = h5.create_dataset("snapshots_c", shape=(0, tank.n0, tank.n1), maxshape=(None, tank.n0, tank.n1),
-                                    chunks=(1, tank.n0, tank.n1), dtype="f8")
-            sds.attrs["units"] = "1 (liquid volume fraction)"
-            tds = h5.create_dataset("snapshot_times", shape=(0,), maxshape=(None,), dtype="f8")
-            tds.attrs["units"] = "s"
-            vds = h5.create_dataset("liquid_volume", shape=(0,), maxshape=(None,), dtype="f8")
-            vds.attrs["units"] = "m^2 (per metre of tank length)"
-            kds = h5.create_dataset("kinetic_energy", shape=(0,), maxshape=(None,), dtype="f8")
-            kds.attrs["units"] = "J/m"
-            h5.flush()                   # a run stopped in its first step still leaves a readable file
-            queued.update({d: [] for d in (ds, vds, kds, sds, tds)})
         if writer:
             writer.writerow(columns)
             fcsv.flush()
@@ -306,7 +311,6 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
         last = None                  # (t, row values, [volume, kinetic energy]) at the last step's end
         pending = np.full(n_p, -np.inf)      # sub-step peaks of the steps ended since the last row
         pending_wet = np.zeros(n_p)          # and the largest wetness
-        k = 0                        # the next row, at (k + 1) * interval
         for _ in tqdm(range(n_steps), desc="tank", unit="step", disable=not progress):
             t0 = tank.t
             loads = tank.advance(step, motion.at(t0), motion.at(t0 + step))
@@ -341,25 +345,25 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
                 if snap:
                     snaps.append(tank.vof.c.copy())
                     snap_t.append(tank.t)
-                if h5:
-                    for d, val in ((ds, row), (vds, extra[0]), (kds, extra[1])):
-                        queued[d].append(val)
-                    if snap:
-                        queued[sds].append(snaps[-1])
-                        queued[tds].append(tank.t)
-                    if time.perf_counter() - written[0] > WRITE_EVERY_S:
-                        write_queued()
+                history.add("time", time=t_row, eta=_or_one(v[:len(probes)]), horizontal_force=v[len(probes)],
+                            vertical_force=v[len(probes) + 1], moment=v[len(probes) + 2], pressure=_or_one(v[len(v) - n_p:]),
+                            pressure_max=_or_one(p_max), pressure_wet=_or_one(p_wet), liquid_volume=extra[0],
+                            kinetic_energy=extra[1])
+                if snap:
+                    history.add("snapshot_time", snapshot_time=tank.t, volume_fraction=snaps[-1])
+                if out_h5 and time.perf_counter() - written[0] > WRITE_EVERY_S:
+                    history.flush()
+                    written[0] = time.perf_counter()
                 k += 1
             pending, pending_wet = np.maximum(pending, peak), np.maximum(pending_wet, wet)
             last = now
     finally:
-        if h5:
-            write_queued()                   # a run stopped mid-way keeps every row it made
-            h5.close()
+        history.flush(complete=k == n_out)       # a run stopped mid-way keeps every row it made
         if fcsv:
             fcsv.close()
     rows = np.array(rows)
-    result = {"columns": columns, "rows": rows, "snapshots": snaps, "snapshot_times": snap_t, "time_step": step,
+    result = {"dataset": history.dataset({"input_toml": spec["source"], "time_step_s": step}),
+              "columns": columns, "rows": rows, "snapshots": snaps, "snapshot_times": snap_t, "time_step": step,
               "x": tank.x_c, "y": tank.y_c, "breadth": tank.breadth, "height": tank.height,
               "pressure_probes": tank.pressure_probes, "impacts": []}
     if n_p and len(rows):
