@@ -47,3 +47,32 @@ def test_a_run_file_from_before_the_named_dimensions_is_still_read(tmp_path):
         h.create_dataset("t", data=np.arange(3.0))
     with h5py.File(tmp_path / "old.h5", "r") as h:
         assert list(recorded_time(h)[()]) == [0.0, 1.0, 2.0]
+
+
+def test_the_tanks_kinetic_energy_is_recorded_for_vof_sections_only(vof_run, coarse_fpso):
+    """The row added by one entry in hybrid.timedomain.recorded: each VOF section's kinetic energy
+    relative to the tank (J, its per-metre value times the section's length), sloshing from its
+    periodic start; none for linear tanks."""
+    import xarray as xr
+
+    path, res = vof_run
+    with xr.open_dataset(path) as ds:
+        ke = ds.tank_kinetic_energy
+        assert ke.dims == ("time", "tank") and ke.attrs["units"] == "J"
+        assert np.all(ke.values > 0) and np.array_equal(ke.values, res.history["tank_kinetic_energy"])
+    # a fresh run's last row is the sections' own energy at the end
+    case, db = coarse_fpso
+    setup = Setup.build(case, fill=0.18, model="vof", db=db, vof_cells=(24, 17))
+    from hybrid.model.waves import RegularWave
+    from hybrid.timedomain.coupled import CoupledRun
+    from hybrid.timedomain.simulation import run_for
+
+    tanks = setup.tanks()
+    run = CoupledRun(setup.ship, tanks, RegularWave(1.0, 0.6, 90.0, 10.0).bind(db), setup.time_step(0.6))
+    h, _ = run_for(run, 2.0)
+    own = [tk.tank.kinetic_energy() * tk.width for tk in tanks]
+    np.testing.assert_array_equal(h["tank_kinetic_energy"][-1], own)
+    assert h["tank_kinetic_energy"][0].max() < 1e-9 * max(own)       # from rest: no flow at t = 0
+    lin = Setup.build(case, fill=0.18, model="linear", db=db)
+    h, _ = run_for(CoupledRun(lin.ship, lin.tanks(), None, 0.1), 0.5)
+    assert np.all(h["tank_kinetic_energy"] == 0.0)

@@ -33,6 +33,12 @@ def _or_one(values, shape=(1,)):
     return a if a.size else np.zeros(shape)
 
 
+def _kinetic_energy(run):
+    """J: each VOF section's fluid kinetic energy relative to the tank (its sloshing), per metre times
+    the section's out-of-plane length; zero for a tank model without a flow."""
+    return _or_one([tk.tank.kinetic_energy() * tk.width if tk.kind == "vof" else 0.0 for tk in run.tanks])
+
+
 RECORDED = (
     Recorded(Series("time", ("time",), "s", "time"), lambda run: run.state.t),
     Recorded(Series("x", ("time", "dof"), "m | rad", "the ship's motion at the reference point: m for surge, sway, "
@@ -50,6 +56,9 @@ RECORDED = (
     Recorded(Series("pressure_wet", ("time", "pressure_probe"), "1", "the largest liquid volume fraction of the "
                                                                      "probe's cell over the sub-steps since the last row"),
              lambda run: _or_one(run.wall_pressures[2])),
+    Recorded(Series("tank_kinetic_energy", ("time", "tank"), "J", "each VOF tank's fluid kinetic energy relative to "
+                                                                  "the tank (zero for a model without a flow)"),
+             _kinetic_energy),
 )
 
 
