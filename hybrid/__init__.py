@@ -34,6 +34,7 @@ Words that name more than one thing here, and which is meant where:
              key, its provenance and its variant; (5) the dict `hybrid tank` reads its tank
              case into (hybrid.timedomain.tankrun.load_tank_case)
   variant    which model of the tanks a run uses and how: tank model, filling, the linear tanks'
-             damping ratio, the ship's roll damping ratio, the VOF grid and sub-step limit
-             (a Setup's inputs; the specs' setup_key)
+             damping ratio, the ship's roll damping ratio, the VOF grid and sub-step limit; one
+             frozen record (hybrid.model.variant.Variant) from the flags to Setup.for_variant,
+             a spec's `variant`, a Setup's `variant`
 """

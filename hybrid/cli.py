@@ -77,13 +77,19 @@ def cmd_tank(args):
     return 0
 
 
+def _variant(args, model=None, fill=None):
+    """The variant the flags give (hybrid.model.variant): --tank (or `model`), --fill (or `fill`),
+    the damping ratios and --vof-cells; None where a flag is not given (the case's)."""
+    from hybrid.model.variant import Variant
+
+    return Variant(model or args.tank, args.fill if fill is None else fill, getattr(args, "tank_damping_ratio", None),
+                   getattr(args, "roll_damping_ratio", None), getattr(args, "vof_cells", None))
+
+
 def _setup(args, case):
     from hybrid.model.setup import Setup
 
-    return Setup.build(case, args.fill, args.tank, tank_damping_ratio=getattr(args, "tank_damping_ratio", None),
-                       roll_damping_ratio=getattr(args, "roll_damping_ratio", None),
-                       vof_cells=tuple(args.vof_cells) if getattr(args, "vof_cells", None) else None,
-                       progress=not args.quiet)
+    return Setup.for_variant(case, _variant(args), progress=not args.quiet)
 
 
 def _run_path(args, case, spec):
@@ -115,9 +121,8 @@ def cmd_run(args):
         raise InputError(f"--snapshots {args.snapshots}: the last 3 wave periods the frames come from hold {steps} "
                          f"coupling steps at {args.omega:g} rad/s; give at most {steps}")
     start = start_for(model, args.start)
-    spec = RunSpec(args.omega, model, filling(case, args.fill), args.heading, args.amplitude, args.tank_damping_ratio,
-                   args.roll_damping_ratio, tuple(args.vof_cells) if args.vof_cells else None, args.max_duration,
-                   start)
+    spec = RunSpec(args.omega, heading_deg=args.heading, amplitude=args.amplitude, max_duration=args.max_duration,
+                   start=start, **_variant(args, model, filling(case, args.fill)).fields())
     out = _run_path(args, case, spec)
     writable(out.parent)
     refuse_overwrite(out, {"run_key": spec.key})
@@ -189,8 +194,7 @@ def cmd_rao(args):
     out = writable(Path(args.out) if args.out else _out_dir(case, None) / f"rao_{tag}")
     omegas, rao, coherence, notes = rao_curve(
         setup, args.domain, omega_grid(args.omega, setup.ship.database), out, heading_deg=args.heading,
-        amplitude=args.amplitude, tank_damping_ratio=args.tank_damping_ratio,
-        roll_damping_ratio=args.roll_damping_ratio, start=start_for(setup.model, args.start), jobs=args.jobs or 1,
+        amplitude=args.amplitude, start=start_for(setup.model, args.start), jobs=args.jobs or 1,
         scheduler=args.scheduler, progress=not args.quiet, hs=args.hs, periods=args.periods or 2,
         max_duration=args.max_duration)
     if notes["unsettled"]:
@@ -279,8 +283,7 @@ def cmd_sea(args):
           f"{lo:.3g}-{hi:.3g} rad/s ({100 * kept:.2f} % of m0)", flush=True)
     records, rows, left, impacts, spectra, specs, results, wall = run_sea_state(
         case.path, setup, sea, out, seeds=args.seeds, duration=args.duration, entropy=args.root_seed,
-        heading_deg=args.heading, tank_damping_ratio=args.tank_damping_ratio,
-        roll_damping_ratio=args.roll_damping_ratio, jobs=args.jobs, scheduler=args.scheduler, progress=not args.quiet)
+        heading_deg=args.heading, jobs=args.jobs, scheduler=args.scheduler, progress=not args.quiet)
     print(f"start-up cut {records.cut_why}; {records.analysed_s:.0f} s analysed per seed")
     print("\n".join(table_lines(rows, args.seeds, args.duration)))
     if left:

@@ -41,3 +41,23 @@ def test_each_model_satisfies_the_tank_interface(model):
         assert tk.substeps >= 0 and isinstance(tk.probes(), dict)
         value, peak, wet = tk.pressures()
         assert len(value) == len(peak) == len(wet) == len(tk.pressure_names)
+
+
+def test_a_variant_is_passed_whole_from_a_spec_to_its_setup(coarse_fpso):
+    """The sweep's specs and a Setup carry the same frozen record (hybrid.model.variant): the spec's
+    variant builds the Setup whose variant it is, and its tanks are of that model, grid and damping."""
+    from hybrid.model.setup import Setup
+    from hybrid.model.variant import Variant
+    from hybrid.studies.sweep import MultisineSpec, RunSpec
+
+    case, db = coarse_fpso
+    spec = RunSpec(0.6, model="vof", fill=0.37, tank_damping_ratio=0.02, vof_cells=[24, 17])
+    v = spec.variant
+    assert v == Variant("vof", 0.37, 0.02, None, (24, 17), None) and hash(v) == hash(Variant.of(spec))
+    assert MultisineSpec(1.0, 100.0, (0.3, 1.0), 300.0, **v.fields()).variant == v
+    setup = Setup.for_variant(case, v, db=db)
+    assert setup.variant == v and setup.fill == 0.37 and setup.vof_cells == (24, 17)
+    tanks = setup.tanks()
+    assert [tk.kind for tk in tanks] == ["vof", "vof"] and tanks[0].tank.n0 == 24
+    lin = Setup.for_variant(case, Variant("linear", 0.37, tank_damping_ratio=0.02), db=db).tanks()
+    assert all(float(p.zeta[0]) == 0.02 for tk in lin for p, _ in tk.planes)

@@ -14,6 +14,7 @@ from hybrid.input.limits import InputError, check, optional
 from . import frequency
 from .ship import Ship
 from .tanks import build_tanks, ship_for_model
+from .variant import Variant
 
 
 @dataclass
@@ -21,11 +22,32 @@ class Setup:
     """What every run of one sweep shares: the ship for the tank model, and how to make tanks."""
     case: Case
     ship: Ship
-    fill: float | None
-    model: str
-    tank_damping_ratio: float | None = None
-    vof_cells: tuple | None = None
-    vof_max_substep: float | None = None     # s, of the VOF sections (None: CFL and body force alone)
+    variant: Variant                         # as given, its model and filling resolved (hybrid.model.variant)
+
+    @property
+    def model(self):
+        return self.variant.model
+
+    @property
+    def fill(self):
+        return self.variant.fill
+
+    @property
+    def tank_damping_ratio(self):
+        return self.variant.tank_damping_ratio
+
+    @property
+    def vof_cells(self):
+        return self.variant.vof_cells
+
+    @property
+    def vof_max_substep(self):
+        return self.variant.vof_max_substep
+
+    @classmethod
+    def for_variant(cls, case: Case, variant: Variant, *, db=None, progress=True):
+        """The Setup of a variant (hybrid.model.variant), passed whole."""
+        return cls.build(case, db=db, progress=progress, **variant.fields())
 
     @classmethod
     def build(cls, case: Case, fill=None, model=None, *, tank_damping_ratio=None, roll_damping_ratio=None,
@@ -55,7 +77,7 @@ class Setup:
                                   else roll_damping_ratio,
                                   roll_linear_damping=d.roll_linear, roll_quadratic_damping=d.roll_quadratic)
         ship = ship_for_model(ship, case, fill, model)
-        return cls(case, ship, fill, model, tank_damping_ratio, vof_cells, vof_max_substep)
+        return cls(case, ship, Variant(model, fill, tank_damping_ratio, roll_damping_ratio, vof_cells, vof_max_substep))
 
     def tanks(self, plane="transverse"):
         return build_tanks(self.case, self.fill, self.model, tank_damping_ratio=self.tank_damping_ratio, cells=self.vof_cells,

@@ -14,13 +14,12 @@ from irf import DOFS
 from .sweep import MultisineSpec, RunSpec, run_sweep
 
 
-def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, tank_damping_ratio=None,
-              roll_damping_ratio=None, start="rest", jobs=1, scheduler=None, progress=True, hs=None, periods=2,
-              max_duration=None):
+def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, start="rest", jobs=1, scheduler=None,
+              progress=True, hs=None, periods=2, max_duration=None):
     """(omegas, RAO (n, 6) complex, coherence (n, 6) or None, notes): notes["unsettled"] the
     frequencies of runs that did not settle, notes["implausible"] (omega, why) of runs beyond
-    linear theory (hybrid.analysis.rao.implausible). domain: "freq", "time" or "multisine"; runs are
-    stored under `out` (hybrid.studies.sweep)."""
+    linear theory (hybrid.analysis.rao.implausible). domain: "freq", "time" or "multisine"; the
+    runs are of the setup's variant, stored under `out` (hybrid.studies.sweep)."""
     case = setup.case
     if domain == "freq":
         return omegas, frequency_domain(setup, omegas, heading_deg), None, {"unsettled": [], "implausible": [],
@@ -31,10 +30,8 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, t
         # harmonics 2 pi / period apart, the period from the grid's spacing, over the grid's range
         dw = float(omegas[1] - omegas[0])
         spec = MultisineSpec.on_grid(dw, float(omegas[0]), float(omegas[-1]), setup.ship.database.omega,
-                                     hs=hs or 4.0, periods=periods, model=setup.model, fill=setup.fill,
-                                     heading_deg=heading_deg, tank_damping_ratio=tank_damping_ratio,
-                                     roll_damping_ratio=roll_damping_ratio, vof_cells=setup.vof_cells,
-                                     vof_max_substep=setup.vof_max_substep)
+                                     hs=hs or 4.0, periods=periods, heading_deg=heading_deg,
+                                     **setup.variant.fields())
         h = spec.harmonics()
         # always said: the harmonics are the spacing's multiples, not START + k spacing
         print(f"multisine: {h.size} harmonics {dw:.4g} rad/s apart, {h[0]:.4g} to {h[-1]:.4g} rad/s (the multiples "
@@ -45,9 +42,8 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, t
         w, rao, coherence = spec.curve(r)
         return w, rao, coherence, {"unsettled": [], "implausible": [("in the multisine run", r.implausible)]
                                    if r.implausible else [], "hs": spec.hs, "settled": np.ones(len(w), bool)}
-    specs = [RunSpec(float(w), setup.model, setup.fill, heading_deg, amplitude, tank_damping_ratio, roll_damping_ratio,
-                     vof_cells=setup.vof_cells, max_duration=max_duration, start=start,
-                     vof_max_substep=setup.vof_max_substep) for w in omegas]
+    specs = [RunSpec(float(w), heading_deg=heading_deg, amplitude=amplitude, max_duration=max_duration, start=start,
+                     **setup.variant.fields()) for w in omegas]
     res = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
                     desc="RAO (time domain)")
     return omegas, np.array([r.rao for r in res]), None, {

@@ -45,11 +45,10 @@ class SeaRecords:
     eta: list = field(default_factory=list)         # wave elevation per seed (m)
 
 
-def specs_for(sea, setup, *, seeds, duration, entropy, heading_deg=90.0, tank_damping_ratio=None,
-              roll_damping_ratio=None):
+def specs_for(sea, setup, *, seeds, duration, entropy, heading_deg=90.0):
+    """The sea's realisations on the setup's variant (hybrid.model.variant)."""
     return [SeaStateSpec(sea.hs, sea.tp, duration, int(entropy), i, sea.peak_enhancement, sea.spectrum, sea.table,
-                         setup.model, setup.fill, heading_deg, tank_damping_ratio, roll_damping_ratio,
-                         setup.vof_cells, setup.vof_max_substep) for i in range(seeds)]
+                         heading_deg=heading_deg, **setup.variant.fields()) for i in range(seeds)]
 
 
 def read_records(run_dir, specs, results):
@@ -267,15 +266,13 @@ class SimulatedTime:
         self.bar.close()
 
 
-def run_sea_state(case_path, setup, sea, out, *, seeds=10, duration=10800.0, entropy=1, heading_deg=90.0,
-                  tank_damping_ratio=None, roll_damping_ratio=None, jobs=1, scheduler=None, progress=True,
-                  mpm_duration=None):
+def run_sea_state(case_path, setup, sea, out, *, seeds=10, duration=10800.0, entropy=1, heading_deg=90.0, jobs=1,
+                  scheduler=None, progress=True, mpm_duration=None):
     """Every realisation (finished ones read back), then (records, [Statistics], the quantities left
     out as not excited, impact rows, spectral (omega, S_response), the specs, their results, wall s
     of the command's runs). mpm_duration: s the extremes are over (default: each realisation's)."""
     mpm_duration = mpm_duration or duration
-    specs = specs_for(sea, setup, seeds=seeds, duration=duration, entropy=entropy, heading_deg=heading_deg,
-                      tank_damping_ratio=tank_damping_ratio, roll_damping_ratio=roll_damping_ratio)
+    specs = specs_for(sea, setup, seeds=seeds, duration=duration, entropy=entropy, heading_deg=heading_deg)
     from .provenance import for_run
 
     run_dir = Path(out).resolve() / "runs"

@@ -19,6 +19,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from hybrid.input.limits import check, optional
+from hybrid.model.variant import Variant
 from hybrid.timedomain.results import load, save
 
 from .provenance import for_run, recompute_line, stale_reason
@@ -98,9 +99,10 @@ class RunSpec:
         parts.append(f"w{exact(self.omega, 4)}")
         return "_".join(parts)
 
-    def setup_key(self):
-        return (self.model, self.fill, self.tank_damping_ratio, self.roll_damping_ratio, self.vof_cells,
-                self.vof_max_substep)
+    @property
+    def variant(self):
+        """Its ship and tanks as one record (hybrid.model.variant.Variant): the key of the Setup it shares."""
+        return Variant.of(self)
 
 
 @dataclass(frozen=True)
@@ -130,7 +132,7 @@ class MultisineSpec:
         parts.append(f"ms-hs{self.hs:g}-p{self.period:.2f}-b{self.band[0]:g}-{self.band[1]:g}-s{self.seed}-d{self.duration:g}")
         return "_".join(parts)
 
-    setup_key = RunSpec.setup_key
+    variant = RunSpec.variant
 
     @classmethod
     def on_grid(cls, spacing, lo, hi, db_omega, *, hs=4.0, periods=2, **kw):
@@ -184,7 +186,7 @@ class SeaStateSpec:
         parts.append(f"sea-{self.sea().words()}-d{self.duration:g}-e{self.entropy}-r{self.index}")
         return "_".join(parts)
 
-    setup_key = RunSpec.setup_key
+    variant = RunSpec.variant
 
 
 _setups = {}
@@ -203,12 +205,9 @@ def run_one(case_path, spec: RunSpec, run_dir, prov=None):
     run_dir = Path(run_dir)
     prov = prov or for_run(case_path, spec)
     stem = _stem(spec, prov)
-    ck = (prov.case, prov.database) + spec.setup_key()      # an edited case builds a new Setup
+    ck = (prov.case, prov.database, spec.variant)      # an edited case builds a new Setup
     if ck not in _setups:
-        _setups[ck] = Setup.build(load_case(case_path), fill=spec.fill, model=spec.model,
-                                  tank_damping_ratio=spec.tank_damping_ratio,
-                                  roll_damping_ratio=spec.roll_damping_ratio, vof_cells=spec.vof_cells,
-                                  vof_max_substep=spec.vof_max_substep)
+        _setups[ck] = Setup.for_variant(load_case(case_path), spec.variant)
     setup, path, plane = _setups[ck], run_dir / f"{stem}.h5", plane_for_heading(spec.heading_deg)
     if isinstance(spec, SeaStateSpec):
         from hybrid.timedomain.runs import run_sea
