@@ -61,6 +61,21 @@ def test_rao_time_domain_resumes_and_matches_frequency_domain(coarse_fpso, tmp_p
     assert runs[1].name in after
     _, td2 = read_csv(td_dir / "rao.csv")
     np.testing.assert_allclose(td2, td, rtol=1e-9)
+    # the curve is one dataset too, in Capytaine's layout and time convention (exp(-i w t): the phase
+    # is minus the CSV's), read back by Capytaine's own merge of the complex parts
+    import xarray as xr
+    from capytaine.io.xarray import merge_complex_values
+
+    with xr.open_dataset(td_dir / "rao.nc") as ds:
+        assert ds.RAO.dims == ("omega", "wave_direction", "radiating_dof", "complex")
+        assert ds.omega.attrs["units"] == "rad/s" and ds.RAO.attrs["units"] == "m/m | rad/m"
+        assert float(ds.wave_direction[0]) == pytest.approx(np.pi / 2) and list(ds.state.values) == ["settled"] * 3
+        rao = merge_complex_values(ds).RAO.isel(wave_direction=0)
+        assert np.iscomplexobj(rao.values) and ds.attrs["tank_model"] == "linear" and ds.attrs["fill"] == 0.37
+        roll = rao.sel(radiating_dof="Roll").values
+        np.testing.assert_allclose(np.degrees(abs(roll)), td2[:, k], rtol=1e-7)
+        p = header.index("roll_phase_deg")
+        np.testing.assert_allclose(-np.degrees(np.angle(roll)), td2[:, p], atol=1e-5)
 
 
 def test_run_writes_history_and_plot(coarse_fpso, tmp_path, capsys):

@@ -60,10 +60,55 @@ def way_name(domain, model):
     return {"freq": f"FD {tanks}", "time": f"TD {tanks}", "multisine": f"TD {tanks} multisine"}[domain]
 
 
+CAPYTAINE_DOFS = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
+
+
+def curve_dataset(setup, omegas, rao, coherence, heading_deg, domain, notes):
+    """An RAO curve as one xarray.Dataset in Capytaine's layout (what capytaine.io.xarray writes and
+    reads back with merge_complex_values): RAO on (omega, wave_direction, radiating_dof, complex),
+    in Capytaine's time convention exp(-i omega t), so the project's exp(+i omega t) amplitudes are
+    conjugated; rotations in rad/m about the case's reference point. Beside it: each frequency's
+    state, settled flag and the uncertainty and coherence where the way has them; the variant,
+    the wave and the conventions in the attributes."""
+    import xarray as xr
+
+    n = len(omegas)
+    capy = np.conj(np.asarray(rao, complex))[:, None, :]            # exp(+i w t) -> exp(-i w t)
+    states = notes.get("states") or ["settled"] * n
+    unc = notes.get("uncertainty")
+    data = {"RAO": (("omega", "wave_direction", "radiating_dof", "complex"), np.stack([capy.real, capy.imag], -1),
+                    {"units": "m/m | rad/m", "long_name": "response per metre of wave amplitude (translations m/m, "
+                                                          "rotations rad/m), Capytaine's exp(-i omega t)"}),
+            "settled": ("omega", np.asarray(notes["settled"], bool).astype(np.int8),
+                        {"units": "1", "long_name": "1: the run has its answer within the tolerance"}),
+            "state": ("omega", np.array(states, dtype=str), {"long_name": "settled, beating, growing or short "
+                                                                          "(docs/cli.md, hybrid run)"})}
+    if unc is not None:
+        data["uncertainty"] = (("omega", "radiating_dof"), np.asarray(unc, float),
+                               {"units": "m/m | rad/m", "long_name": "95 % half-width of |RAO| (time domain)"})
+    if coherence is not None:
+        data["coherence"] = (("omega", "radiating_dof"), np.asarray(coherence, float),
+                             {"units": "1", "long_name": "squared coherence of the wave and the motion"})
+    cells = setup.inputs().get("vof_cells")
+    attrs = {"way": way_name(domain, setup.model), "tank_model": setup.model,
+             "fill": -1.0 if setup.fill is None else setup.fill, "vof_cells": "" if not cells else f"{cells[0]}x{cells[1]}",
+             "heading_deg": float(heading_deg), "wave_amplitude_m": notes.get("amplitude", ""), "hs_m": notes.get("hs", ""),
+             "conventions": "SI; ship axes x forward, y to port, z up, origin on the waterline above the case's "
+                            "reference point; DOFs surge, sway, heave, roll, pitch, yaw; complex amplitudes as "
+                            "Capytaine writes them (real and imaginary parts along 'complex', exp(-i omega t)); "
+                            "wave_direction the direction the waves travel to, rad from +x towards +y",
+             "case": str(setup.case.path)}
+    coords = {"omega": ("omega", np.asarray(omegas, float), {"units": "rad/s"}),
+              "wave_direction": ("wave_direction", [np.radians(heading_deg)], {"units": "rad"}),
+              "radiating_dof": ("radiating_dof", list(CAPYTAINE_DOFS)), "complex": ("complex", ["re", "im"])}
+    return xr.Dataset(data, coords=coords, attrs={k: v for k, v in attrs.items()})
+
+
 def write_curve(out, setup, omegas, rao, coherence, heading_deg, domain, title, notes):
     """rao.csv (amplitude and phase per DOF, the coherence if any, whether each run settled, the
-    wave and the VOF grid it was made with) and rao.png of a curve, and the lines that say its
-    largest value, peaks and troughs in the DOF the tanks' plane follows: (lines, [png, csv])."""
+    wave and the VOF grid it was made with), rao.nc (the same curve as one dataset: curve_dataset)
+    and rao.png of a curve, and the lines that say its largest value, peaks and troughs in the DOF
+    the tanks' plane follows: (lines, [png, csv, nc])."""
     from hybrid.figures.plots import plot_raos
 
     from .compare import curve_label, tank_marks
@@ -85,6 +130,8 @@ def write_curve(out, setup, omegas, rao, coherence, heading_deg, domain, title, 
     rows = [row + [bool(s), st, u, amplitude, hs, grid] for row, s, st, u in zip(rows, settled, states, unc)]
     csv = out / "rao.csv"
     write_csv(csv, header, rows, [None] * (len(header) - 6) + [None, None, ".3g", "g", "g", None])
+    nc = out / "rao.nc"
+    curve_dataset(setup, omegas, rao, coherence, heading_deg, domain, notes).to_netcdf(nc)
     detail = ", ".join(filter(None, [f"VOF {cells[0]} x {cells[1]} cells" if cells else "",
                                      f"a = {amplitude:g} m" if amplitude != "" else "",
                                      f"Hs {hs:g} m" if hs != "" else "", "linear" if domain == "freq" else ""]))
@@ -106,4 +153,4 @@ def write_curve(out, setup, omegas, rao, coherence, heading_deg, domain, title, 
         kinds = ", ".join(f"{states.count(k)} {k}" for k in ("beating", "growing", "short") if k in states)
         lines.append(f"{int((~settled).sum())} of {len(settled)} runs have no answer within the tolerance ({kinds}; "
                      "settled = 0 in rao.csv, hollow in rao.png; the state and uncertainty columns say how far)")
-    return lines, [png, csv]
+    return lines, [png, csv, nc]
