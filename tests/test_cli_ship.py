@@ -117,6 +117,18 @@ def test_compare_four_ways(coarse_fpso, tmp_path):
     assert lines[0] == ("seas,fill,way,omega_rad_s,amplitude_deg_per_m,phase_deg,settled,state,uncertainty_deg_per_m,"
                         "wave_amplitude_m,hs_m,vof_cells")
     rows = [ln.split(",") for ln in lines[1:]]
+    # the same rows as one dataset on (seas, fill, way, omega), NaN where a way has no point
+    import xarray as xr
+
+    with xr.open_dataset(tmp_path / "curves.nc") as ds:
+        assert ds.amplitude.dims == ("seas", "fill", "way", "omega") and ds.amplitude.attrs["units"] == "deg/m"
+        assert list(ds.dof.values) == ["roll", "pitch"] and list(ds.fill.values) == [0.56]
+        for r in rows:
+            way = ds.sel(seas=r[0], fill=float(r[1]), way=r[2]).dropna("omega", subset=["amplitude"])
+            at = way.sel(omega=float(r[3]), method="nearest")
+            assert abs(float(at.omega) - float(r[3])) <= 1e-5 * float(r[3])        # the CSV's 5 digits
+            assert abs(float(at.amplitude) - float(r[4])) <= 1e-5 * max(float(r[4]), 1e-3) and str(at.state.values) == r[7]
+        assert int(ds.amplitude.notnull().sum()) == len(rows)
     # every row says what made it: the regular runs' 1 m amplitude, the multisine's Hs, the VOF grid
     assert {r[9] for r in rows if r[2] in ("TD linear", "TD VOF")} == {"1"}
     assert {(r[9], r[10]) for r in rows if r[2] == "TD VOF multisine"} == {("", "4")}

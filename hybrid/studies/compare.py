@@ -219,10 +219,44 @@ def write_outputs(case, curves, fills, out, headings, waves=None, cells=None):
     write_csv(out / "curves.csv", ["seas", "fill", "way", "omega_rad_s", "amplitude_deg_per_m", "phase_deg", "settled",
                                    "state", "uncertainty_deg_per_m", *tail], all_rows,
               [None, "g", None, ".5g", ".6g", ".4g", None, None, ".3g", "g", "g", None])
+    curves_dataset(all_rows, fills, tail).to_netcdf(out / "curves.nc")
     write_csv(out / "peaks.csv", ["seas", "dof", "fill", "way", "kind", "omega_rad_s", "amplitude_deg_per_m", "settled",
                                   "state", "uncertainty_deg_per_m", "omega_resolution_rad_s", *tail], table,
               [None, None, "g", None, None, ".4f", ".4f", None, None, ".3g", ".4f", "g", "g", None])
     return lines, table
+
+
+def curves_dataset(rows, fills, tail):
+    """curves.csv's rows as one xarray.Dataset on (seas, fill, way, omega): the union of the ways'
+    frequencies, NaN (and state "") where a way has no point; the DOF each seas shows as the
+    coordinate dof(seas); the wave and grid of each way as coordinates on way."""
+    import xarray as xr
+
+    seas = [h[0] for h in HEADINGS if any(r[0] == h[0] for r in rows)]
+    ways = [w for w in WAYS if any(r[2] == w for r in rows)]
+    omega = np.unique([r[3] for r in rows])
+    shape = (len(seas), len(fills), len(ways), len(omega))
+    amp, phase, settled, unc = (np.full(shape, np.nan) for _ in range(4))
+    state = np.full(shape, "", dtype=object)
+    extra = {k: [""] * len(ways) for k in tail}
+    for r in rows:
+        at = (seas.index(r[0]), list(fills).index(r[1]), ways.index(r[2]), int(np.searchsorted(omega, r[3])))
+        amp[at], phase[at], settled[at], state[at], unc[at] = r[4], r[5], float(r[6]), r[7], r[8]
+        for k, v in zip(tail, r[9:]):
+            extra[k][ways.index(r[2])] = str(v)
+    dims = ("seas", "fill", "way", "omega")
+    dof = {h[0]: h[3] for h in HEADINGS}
+    return xr.Dataset(
+        {"amplitude": (dims, amp, {"units": "deg/m", "long_name": "RAO amplitude of the seas' DOF per metre of wave"}),
+         "phase": (dims, phase, {"units": "deg", "long_name": "phase against the wave at the origin, exp(+i omega t)"}),
+         "settled": (dims, settled, {"units": "1", "long_name": "1: the point has its answer within the tolerance"}),
+         "state": (dims, state.astype(str), {"long_name": "settled, beating, growing or short (docs/cli.md)"}),
+         "uncertainty": (dims, unc, {"units": "deg/m", "long_name": "95 % half-width of the amplitude"})},
+        coords={"seas": seas, "fill": ("fill", np.asarray(fills, float), {"units": "1", "long_name": "of the tank height"}),
+                "way": ways, "omega": ("omega", omega, {"units": "rad/s"}), "dof": ("seas", [dof[n] for n in seas]),
+                **{k: ("way", v) for k, v in extra.items()}},
+        attrs={"conventions": "ship axes x forward, y to port, z up; beam seas heading 90 deg (roll), head seas "
+                              "180 deg (pitch); complex amplitudes exp(+i omega t)"})
 
 
 def table_lines(table):
