@@ -150,7 +150,7 @@ def forced_run(case_path, cells, out):
     fill, omega, periods = FORCED
     case = load_case(case_path)
     setup = Setup.build(case, fill=fill, model="vof", vof_cells=cells)
-    tank = build_tanks(case, fill, "vof", cells=cells)[0]
+    tank = build_tanks(case, fill, "vof", vof_cells=cells)[0]
     T = 2 * math.pi / omega
     dt = setup.time_step(omega)
     x, _ = periodic_start(setup, [tank], omega, case.simulation.wave_amplitude, 90.0, dt)

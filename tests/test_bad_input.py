@@ -178,7 +178,7 @@ def test_a_vof_grid_too_large_to_allocate_is_refused_before_any_array():
     from hybrid.model.tanks import build_tanks
 
     with pytest.raises(InputError, match=r"vof_cells \[100000, 100000\].*more than this 2D solver takes"):
-        build_tanks(load_case(FPSO), 0.18, "vof", cells=(100000, 100000))
+        build_tanks(load_case(FPSO), 0.18, "vof", vof_cells=(100000, 100000))
 
 
 def test_a_sweep_whose_runs_all_fail_ends_in_one_line(tmp_path):

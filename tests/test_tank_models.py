@@ -22,7 +22,7 @@ def _protocol_methods(protocol):
 @pytest.mark.parametrize("model", ["rigid", "linear", "vof"])
 def test_each_model_satisfies_the_tank_interface(model):
     case = load_case(CASE)
-    tanks = build_tanks(case, 0.37, model, cells=(24, 17))
+    tanks = build_tanks(case, 0.37, model, vof_cells=(24, 17))
     assert len(tanks) == len(case.tanks)
     for tk in tanks:
         assert isinstance(tk, TankModel), f"{model}: misses a member of TankModel"

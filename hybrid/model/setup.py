@@ -80,7 +80,8 @@ class Setup:
         return cls(case, ship, Variant(model, fill, tank_damping_ratio, roll_damping_ratio, vof_cells, vof_max_substep))
 
     def tanks(self, plane="transverse"):
-        return build_tanks(self.case, self.fill, self.model, tank_damping_ratio=self.tank_damping_ratio, cells=self.vof_cells,
+        return build_tanks(self.case, self.fill, self.model, tank_damping_ratio=self.tank_damping_ratio,
+                           vof_cells=self.vof_cells,
                            plane=plane, max_substep=self.vof_max_substep)
 
     def free_modes(self, heading_deg=90.0):

@@ -33,13 +33,14 @@ def periodic_start(setup: Setup, tanks, omega, amplitude, heading_deg, dt, tank_
     for the first step's prediction. Returns (X, loads0)."""
     if setup.model == "vof":
         lin = build_tanks(setup.case, setup.fill, "linear", tank_damping_ratio=tank_damping_ratio)
-        for tk in tanks:
-            tk.linear_damping_ratio = tank_damping_ratio
     else:
         lin = tanks if setup.model == "linear" else []
     x = amplitude * frequency.response(setup.ship, [omega], heading_deg, lin)[0]
     for tk in tanks:
-        tk.start_periodic(omega, x)
+        if setup.model == "vof":                 # on the same linear modes as the ship's start
+            tk.start_periodic(omega, x, tank_damping_ratio=tank_damping_ratio)
+        else:
+            tk.start_periodic(omega, x)
     if setup.model in ("vof", "linear"):
         t_mat = [tk.frequency_matrix(omega) for tk in lin]
         loads0 = [np.array([np.real(-T @ x * np.exp(1j * omega * t)) for T in t_mat]) for t in (-dt, 0.0)]

@@ -173,7 +173,7 @@ class RigidTank(TankBase):
         pass
 
 
-def build_tanks(case, fill, model, *, tank_damping_ratio=None, modes=None, cells=None, plane="transverse",
+def build_tanks(case, fill, model, *, tank_damping_ratio=None, modes=None, vof_cells=None, plane="transverse",
                 max_substep=None):
     """The tank models of the case at one filling (one per [[tanks]] entry). plane: the VOF
     section's, transverse for beam seas, longitudinal for head seas; max_substep (s): the VOF
@@ -193,7 +193,7 @@ def build_tanks(case, fill, model, *, tank_damping_ratio=None, modes=None, cells
         return [LinearTank(gm, g=case.g, modes=modes or opts.modes, damping_ratio=zeta) for gm in geoms]
     from .vof import VofTank
 
-    return [VofTank(gm, g=case.g, cells=tuple(cells or opts.vof_cells), plane=plane, max_substep=max_substep)
+    return [VofTank(gm, g=case.g, cells=tuple(vof_cells or opts.vof_cells), plane=plane, max_substep=max_substep)
             for gm in geoms]
 
 

@@ -79,15 +79,13 @@ class VofTank(TankBase):
         f0, mom0 = self._frozen(m1)
         return self.J.T @ (np.array([f[0] - f0[0], f[1] - f0[1], loads.moment - mom0]) * self.width)
 
-    linear_damping_ratio = 0.0    # of the linear modes start_periodic puts the section on
-
-    def start_periodic(self, omega, x, modes=60):
+    def start_periodic(self, omega, x, modes=60, tank_damping_ratio=0.0):
         """Start the section at t = 0 on the linear periodic solution for the ship's harmonic motion
         x (6,) complex (exp(+i w t)): the odd modes' surface and flow (vof2d.linear.start_on_linear_response)
-        for the section's sway and heel, modal damping linear_damping_ratio."""
+        for the section's sway and heel, the modes damped by tank_damping_ratio (of critical)."""
         q = self.J @ np.asarray(x, complex)
         start_on_linear_response(self.tank, omega, -omega**2 * q[0], q[2], self._motion(ShipState.harmonic(omega, x)),
-                                 centre_height=self.centre[1], g=self.g, damping_ratio=self.linear_damping_ratio,
+                                 centre_height=self.centre[1], g=self.g, damping_ratio=tank_damping_ratio,
                                  modes=modes)
 
     @property
