@@ -23,9 +23,19 @@ def cmd_bem(args):
     from hybrid.hydro.bem import bem_database, bem_summary
 
     case = load_case(args.case)
+    if args.length_scale is not None and not args.length_scale > 0:
+        raise InputError(f"--length-scale {args.length_scale:g}: WAMIT's ULEN must be > 0 (m)")
+    export = writable(Path(args.export), "--export") if args.export else None
     db, path, computed = bem_database(case, force=args.force, progress=not args.quiet)
     print("\n".join(bem_summary(db, case, computed)))
     print(path)
+    if export is not None:
+        from irf.writers import write_capytaine_netcdf, write_wamit
+
+        files = write_wamit(db, export / case.name, ulen=args.length_scale)
+        files.append(write_capytaine_netcdf(db, export / f"{case.name}.nc"))
+        print(f"written for other tools (WAMIT ULEN {args.length_scale:g} m; Capytaine exp(-i omega t)): "
+              + ", ".join(str(f) for f in files))
 
 
 def cmd_irf(args):

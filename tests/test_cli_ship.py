@@ -76,6 +76,13 @@ def test_rao_time_domain_resumes_and_matches_frequency_domain(coarse_fpso, tmp_p
         np.testing.assert_allclose(np.degrees(abs(roll)), td2[:, k], rtol=1e-7)
         p = header.index("roll_phase_deg")
         np.testing.assert_allclose(-np.degrees(np.angle(roll)), td2[:, p], atol=1e-5)
+    # and WAMIT's .4 motion RAO file: PER BETA I Mod Pha Re Im, ULEN 1 m, exp(+i w t) as the CSV's
+    four = np.loadtxt(td_dir / "rao.4")
+    assert four.shape == (3 * 6, 7) and np.all(four[:, 1] == 90.0)
+    roll4 = four[four[:, 2] == 4]
+    np.testing.assert_allclose(2 * np.pi / roll4[:, 0], td2[:, 0], rtol=1e-6)
+    np.testing.assert_allclose(np.degrees(roll4[:, 3]), td2[:, k], rtol=1e-6)
+    np.testing.assert_allclose(roll4[:, 4], td2[:, p], atol=1e-4)
 
 
 def test_run_writes_history_and_plot(coarse_fpso, tmp_path, capsys):

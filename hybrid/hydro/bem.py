@@ -125,8 +125,13 @@ def run_bem(case: Case, progress=True) -> HydroDatabase:
 
 
 def bem_database(case: Case, *, force=False, progress=True):
-    """(database, path, computed): the cached database if its key matches, else a new BEM run,
-    announced (with its bar) unless progress is False: the first run of a case spends minutes here."""
+    """(database, path, computed): the case's named database ([bem] database: hybrid.hydro.database_file,
+    no BEM), else the cached database if its key matches, else a new BEM run, announced (with its
+    bar) unless progress is False: the first run of a case spends minutes here."""
+    if case.database is not None:
+        from .database_file import read_named
+
+        return read_named(case), case.bem_path, False
     path = case.bem_path
     key = case.bem_key()
     why = "--force" if force else "no cached coefficients"
@@ -154,8 +159,15 @@ def bem_database(case: Case, *, force=False, progress=True):
 
 
 def bem_summary(db, case, computed=True):
-    """What `hybrid bem` prints of a database: panels, displacement and GM, the BEM's cost."""
+    """What `hybrid bem` prints of a database: panels, displacement and GM, the BEM's cost (a named
+    database: where it is from, its frequencies and headings, its GM)."""
     m = db.meta
+    if case.database is not None:
+        gm = db.hydrostatic_stiffness[3, 3] / (case.g * case.mass.mass)
+        return [f"database {case.database.path} ({m.get('source')}): {db.omega.size} frequencies "
+                f"{db.omega[0]:.4g}-{db.omega[-1]:.4g} rad/s, headings {', '.join(f'{h:g}' for h in db.headings_deg)} "
+                f"deg, GM {gm:.3f} m from its C44 and the case's mass",
+                "checked against the case (hybrid.hydro.database_file); no BEM: the case's hull and panels are unused"]
     return [f"hull panels {m.get('hull_panels')}, lid panels {m.get('lid_panels')}, "
             f"bilge radius {float(m.get('bilge_radius_m', 'nan')):.3f} m",
             f"displacement {db.displaced_volume:.1f} m^3 (case: {case.hull.displacement:.1f}), "

@@ -165,6 +165,13 @@ class Bem:
 
 
 @dataclass(frozen=True)
+class NamedDatabase:
+    """[bem] database: the case's hydrodynamic database from another tool (hybrid.hydro.database_file)."""
+    path: Path                         # the file (a WAMIT output: its stem, STEM.1 beside it)
+    length_scale: float = 1.0          # m: WAMIT's ULEN, which its files do not carry
+
+
+@dataclass(frozen=True)
 class IrfSettings:
     correction: str | None = "kim"
     t_max: float = 200.0               # s
@@ -232,6 +239,7 @@ class Case:
     tank_model: TankModelSettings = TankModelSettings()
     damping: Damping = Damping()
     simulation: Simulation = Simulation()
+    database: NamedDatabase | None = None       # [bem] database: used instead of the BEM
 
     @property
     def reference_point(self):
@@ -253,6 +261,10 @@ class Case:
 
     @property
     def bem_path(self):
+        """The database's file: [bem] database's (a WAMIT stem's .1), else the BEM cache next to the case."""
+        if self.database is not None:
+            p = self.database.path
+            return p if p.suffix.lower() in (".nc", ".h5", ".hdf5") else p.with_name(p.name + ".1")
         return self.path.with_name(self.path.stem + ".bem.h5")
 
     @property
@@ -407,7 +419,18 @@ def load_case(path):
     b = root.table("bem")
     bem = Bem(_frequencies(b), tuple(b.get("headings_deg", list, [90.0, 180.0], quantity="heading_deg")),
               b.get("infinite_frequency", bool, _default(Bem, "infinite_frequency")))
+    named = b.get("database", str, None)
+    scale = b.get("database_length_scale", float, 1.0, positive=True)
     b.done()
+    database = None
+    if named is not None:
+        where = path.parent / named
+        database = NamedDatabase(where.with_suffix("") if where.suffix == ".1" else where, scale)
+        found = database.path if where.suffix.lower() in (".nc", ".h5", ".hdf5") else \
+            database.path.with_name(database.path.name + ".1")
+        if not found.exists():
+            raise CaseError(f"{path}: [bem] database {named!r}: no file {found}; give a Capytaine NetCDF (.nc), "
+                            "the project's HDF5 (.h5) or a WAMIT output stem (STEM.1 beside it)")
 
     i, di = root.table("irf", None), IrfSettings()     # di: the defaults, written once, in the dataclass
     corr = i.get("correction", str, di.correction, choices=("none", "kim", "fit"))
@@ -484,4 +507,4 @@ def load_case(path):
     fillings = tuple(root.get("fillings", list, [], quantity="fill"))
     root.done()
     return Case(name, path, rho, g, depth, hull, mass, bem, irf, tuple(tanks), fillings, description,
-                tank_model, damping, sim)
+                tank_model, damping, sim, database)

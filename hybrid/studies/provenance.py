@@ -35,8 +35,9 @@ def solver_version(parameters) -> str:
     return "+".join([SOLVER_VERSION, *parts])
 
 # fields of the parsed case that no run reads (where the file is, what it is called, the
-# fillings `hybrid compare` iterates over: every run names its own filling)
-_CASE_IGNORED = ("path", "name", "description", "fillings")
+# fillings `hybrid compare` iterates over: every run names its own filling), and where a named
+# database is (what is in it enters as the database hash)
+_CASE_IGNORED = ("path", "name", "description", "fillings", "database")
 
 
 def _plain(v):

@@ -1,0 +1,174 @@
+"""A case that names its database ([bem] database, hybrid.hydro.database_file): the FPSO's written as
+WAMIT files and as Capytaine NetCDF (irf.writers) and read back through the case gives the
+native path's RAOs, frequency and time domain; a database from Capytaine's own WAMIT exporter
+reads as the native Capytaine solution of the same body; bad databases are refused in one line."""
+import math
+
+import numpy as np
+import pytest
+
+from hybrid.input.case import CaseError, load_case
+from hybrid.model.setup import Setup, frequency_domain
+from hybrid.timedomain.runs import run_regular
+from irf.writers import write_capytaine_netcdf, write_wamit
+
+W = np.linspace(0.3, 1.1, 41)
+
+
+def _named(case, folder, name, extra=""):
+    """The case file with [bem] database = name (and extra [bem] lines), in folder."""
+    text = case.path.read_text().replace("[bem]\n", f"[bem]\ndatabase = \"{name}\"\n{extra}", 1)
+    path = folder / f"named_{name.replace('.', '_').replace('/', '_')}.toml"
+    path.write_text(text)
+    return path
+
+
+@pytest.fixture(scope="module")
+def native(coarse_fpso):
+    case, db = coarse_fpso
+    setup = Setup.build(case, fill=0.18, model="linear", db=db)
+    return case, db, frequency_domain(setup, W, 90.0), frequency_domain(setup, W, 180.0)
+
+
+@pytest.mark.parametrize("kind", ["capytaine", "wamit", "wamit_ulen"])
+def test_the_fpso_database_written_out_and_named_gives_the_native_raos(native, tmp_path, kind):
+    """Frequency domain at 41 frequencies and both headings: every DOF the heading moves within
+    1e-12 of its peak through Capytaine NetCDF (the same doubles); through WAMIT's files, whose 7
+    printed digits (periods included) are the limit, within 5e-6 (measured 2.4e-6 in pitch in head
+    seas, below 1e-6 in beam seas), with ULEN 1 m and 10 m alike."""
+    case, db, beam, head = native
+    if kind == "capytaine":
+        write_capytaine_netcdf(db, tmp_path / "fpso.nc")
+        path, tol = _named(case, tmp_path, "fpso.nc"), 1e-12
+    else:
+        ulen = 10.0 if kind == "wamit_ulen" else 1.0
+        write_wamit(db, tmp_path / "fpso", ulen=ulen)
+        path, tol = _named(case, tmp_path, "fpso", f"database_length_scale = {ulen}\n"), 5e-6
+    named = load_case(path)
+    setup = Setup.build(named, fill=0.18, model="linear", progress=False)
+    assert setup.ship.database.meta["source"] == ("capytaine" if kind == "capytaine" else "wamit")
+    for ref, heading in ((beam, 90.0), (head, 180.0)):
+        got = frequency_domain(setup, W, heading)
+        peak = np.abs(ref).max(axis=0)
+        big = peak > 1e-6 * peak.max()            # the DOFs this heading moves
+        err = (np.abs(got - ref).max(axis=0) / np.where(big, peak, 1.0))[big]
+        assert err.max() < tol, (kind, heading, err)
+
+
+def test_a_time_domain_run_on_a_named_database_is_the_native_run(native, tmp_path):
+    """The radiation memory comes from the named database too: a linear-tank run at 0.6 rad/s
+    (200 s) through the Capytaine NetCDF is the native run to 1e-9 of its roll."""
+    case, db, _, _ = native
+    write_capytaine_netcdf(db, tmp_path / "fpso.nc")
+    named = load_case(_named(case, tmp_path, "fpso.nc"))
+    a = run_regular(Setup.build(case, fill=0.18, model="linear", db=db), 0.6, max_duration=200.0)
+    b = run_regular(Setup.build(named, fill=0.18, model="linear", progress=False), 0.6, max_duration=200.0)
+    assert abs(b.rao[3] - a.rao[3]) < 1e-9 * abs(a.rao[3])
+
+
+def test_capytaines_own_wamit_export_reads_as_its_own_solution(tmp_path):
+    """A small box solved by Capytaine in the test, written by capytaine.io.wamit.export_to_wamit and
+    read by the project's WAMIT reader, against the same solution read directly
+    (irf.readers.from_capytaine): excitation (exp(+i w t) both) and hydrostatics to WAMIT's printed
+    digits. Capytaine 3.0.0 writes the .1 file's I as the radiating DOF, the transpose of what the
+    reader takes (WAMIT's A_ij: the force in mode i from motion in mode j): read back transposed,
+    A and B are the solution's to 1e-6; as read, their symmetric parts are, and the rest is the
+    BEM's own asymmetry on this mesh (0.24 % of A, 0.64 % of B), which a zero-speed body has none
+    of in theory."""
+    import capytaine as cpt
+    from capytaine.io.wamit import export_to_wamit
+
+    from irf.readers import from_capytaine, read_wamit
+
+    mesh = cpt.mesh_parallelepiped(size=(10.0, 4.0, 3.0), resolution=(12, 6, 4), center=(0, 0, -0.5))
+    body = cpt.FloatingBody(mesh=mesh.immersed_part(), dofs=cpt.rigid_body_dofs(rotation_center=(0, 0, -0.5)),
+                            center_of_mass=(0, 0, -0.5), mass=1025.0 * 80.0)
+    body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=1025.0, g=9.81)
+    omegas = np.linspace(0.5, 2.0, 4)
+    problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=w, rho=1025.0) for w in omegas for d in body.dofs]
+    problems += [cpt.DiffractionProblem(body=body, wave_direction=b, omega=w, rho=1025.0) for w in omegas
+                 for b in (0.0, math.pi / 2)]
+    ds = cpt.assemble_dataset(cpt.BEMSolver().solve_all(problems, progress_bar=False))
+    ds = ds.assign(hydrostatic_stiffness=body.hydrostatic_stiffness)
+    direct = from_capytaine(ds)
+    export_to_wamit(ds, str(tmp_path / "box"), exports=("1", "3", "hst"))
+    wamit = read_wamit(tmp_path / "box", rho=1025.0, g=9.81)
+    np.testing.assert_allclose(wamit.omega, direct.omega, rtol=1e-6)
+    sym = lambda m: 0.5 * (m + np.swapaxes(m, 1, 2))
+    for name in ("added_mass", "radiation_damping"):
+        a, b = getattr(wamit, name), getattr(direct, name)
+        scale = np.abs(b).max()
+        assert np.abs(np.swapaxes(a, 1, 2) - b).max() <= 1e-6 * scale, name
+        assert np.abs(sym(a) - sym(b)).max() <= 1e-6 * scale, name
+        assert 1e-4 * scale < np.abs(a - b).max() < 0.01 * scale, name          # the BEM's asymmetry, as read
+    assert list(wamit.headings_deg) == [0.0, 90.0]
+    f, g = wamit.excitation_force, direct.excitation_force
+    assert np.abs(f - g).max() <= 1e-6 * np.abs(g).max()
+    c, d = wamit.hydrostatic_stiffness, direct.hydrostatic_stiffness
+    assert np.abs(c - d).max() <= 1e-6 * np.abs(d).max()
+
+
+def _bad(case, folder, db, edit):
+    import copy
+
+    db = copy.deepcopy(db)               # the session's database stays as it is
+    edit(db)
+    write_capytaine_netcdf(db, folder / "bad.nc")
+    return _named(case, folder, "bad.nc")
+
+
+@pytest.mark.parametrize("edit, says", [
+    (lambda d: (setattr(d, "omega", d.omega[:10]), setattr(d, "added_mass", d.added_mass[:10]),
+                setattr(d, "radiation_damping", d.radiation_damping[:10]),
+                setattr(d, "excitation_force", d.excitation_force[:10])), "its frequencies span"),
+    (lambda d: (setattr(d, "headings_deg", d.headings_deg[:1]), setattr(d, "excitation_force", d.excitation_force[:, :1])),
+     "no excitation force at heading 180 deg"),
+    (lambda d: setattr(d, "displaced_volume", 1.05 * d.displaced_volume), "+5.00 %, 1 % allowed"),
+    (lambda d: d.hydrostatic_stiffness.__setitem__((3, 3), 3.0 * d.hydrostatic_stiffness[3, 3]), "its roll stiffness"),
+])
+def test_a_bad_database_is_refused_in_one_line(native, tmp_path, edit, says):
+    case, db, _, _ = native
+    path = _bad(case, tmp_path, db, edit)
+    with pytest.raises(CaseError, match="") as e:
+        Setup.build(load_case(path), fill=0.18, model="linear", progress=False)
+    line = str(e.value)
+    assert says in line and "bad.nc" in line and "\n" not in line
+
+
+def test_a_truncated_or_missing_database_is_refused_in_one_line(native, tmp_path):
+    from hybrid.cli import main
+
+    case, db, _, _ = native
+    write_wamit(db, tmp_path / "fpso")
+    text = (tmp_path / "fpso.1").read_text()
+    (tmp_path / "fpso.1").write_text(text[: len(text) // 2 - 7])      # cut inside a line
+    path = _named(case, tmp_path, "fpso")
+    with pytest.raises(CaseError, match="cannot be read as a wamit database") as e:
+        Setup.build(load_case(path), fill=0.18, model="linear", progress=False)
+    assert "\n" not in str(e.value)
+    with pytest.raises(CaseError, match="no file .*nothere.nc"):
+        load_case(_named(case, tmp_path, "nothere.nc"))
+    assert main(["bem", str(_named(case, tmp_path, "nothere.nc"))]) == 2
+
+
+def test_hybrid_bem_exports_the_database_and_a_case_runs_on_the_export(native, tmp_path, capsys):
+    """`hybrid bem CASE --export DIR` writes the WAMIT files and the Capytaine NetCDF; `hybrid bem`
+    on a case naming the NetCDF says where its database is from and that no BEM ran, and
+    `hybrid rao` on it gives the native case's frequency-domain roll to 1e-12."""
+    from hybrid.cli import main
+
+    case, _, _, _ = native
+    assert main(["bem", str(case.path), "--export", str(tmp_path / "out"), "--quiet"]) == 0
+    printed = capsys.readouterr().out
+    names = [f"{case.name}{s}" for s in (".1", ".3", ".hst", ".nc")]
+    assert all((tmp_path / "out" / n).exists() for n in names) and "written for other tools" in printed
+    named = _named(case, tmp_path, "out/fpso_coarse.nc")
+    assert main(["bem", str(named), "--quiet"]) == 0
+    printed = capsys.readouterr().out
+    assert "(capytaine): 29 frequencies" in printed and "no BEM" in printed
+    rows = {}
+    for name, path in (("native", case.path), ("named", named)):
+        assert main(["rao", str(path), "--tank", "linear", "--fill", "0.18", "--omega", "0.4:0.8:5", "--quiet",
+                     "--out", str(tmp_path / name)]) == 0
+        rows[name] = np.loadtxt(tmp_path / name / "rao.csv", delimiter=",", skiprows=1, usecols=range(13))
+    np.testing.assert_allclose(rows["named"], rows["native"], rtol=1e-12, atol=1e-12)
