@@ -10,7 +10,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from hybrid.timedomain.history import History, Series, labels
+from hybrid.timedomain.history import History, Series, labels, or_one
 
 from .case import dry_twin
 from .run import CollisionResult
@@ -57,7 +57,7 @@ def save_result(path, res: CollisionResult, inputs: dict, prov):
     slosh = np.asarray(res.slosh, float).reshape(len(res.t), -1)
     for k in range(len(res.t)):
         history.add("time", **{FILE_NAMES.get(n, n): getattr(res, n)[k] for n, _ in SERIES},
-                    slosh=slosh[k] if slosh.shape[1] else np.zeros(1))
+                    slosh=or_one(slosh[k]))
     history.flush(complete=True)
 
 

@@ -52,6 +52,13 @@ def _readable(v):
     return v
 
 
+def or_one(values, shape=(1,)):
+    """The values as floats, or zeros of `shape` where there are none: a run without tanks or
+    probes keeps one unnamed column on their dimension (labels)."""
+    a = np.asarray(values, float)
+    return a if a.size else np.zeros(shape)
+
+
 def labels(name, names, long_name=""):
     """The axis `name` labelled by strings (an empty list keeps one unnamed entry, as the rows do)."""
     return Fixed(name, (name,), np.array([n.encode() for n in (list(names) or [""])]), long_name=long_name)

@@ -18,7 +18,7 @@ import numpy as np
 
 from irf import DOFS
 
-from .history import History, Series, labels
+from .history import History, Series, labels, or_one
 
 
 @dataclass(frozen=True)
@@ -27,16 +27,10 @@ class Recorded:
     sample: Callable            # CoupledRun -> the row's value, on series.dims[1:]
 
 
-def _or_one(values, shape=(1,)):
-    """The values, or zeros of `shape` for a run that has none (the dimension's unnamed column)."""
-    a = np.asarray(values, float)
-    return a if a.size else np.zeros(shape)
-
-
 def _kinetic_energy(run):
     """J: each VOF section's fluid kinetic energy relative to the tank (its sloshing), per metre times
     the section's out-of-plane length; zero for a tank model without a flow."""
-    return _or_one([tk.tank.kinetic_energy() * tk.width if tk.kind == "vof" else 0.0 for tk in run.tanks])
+    return or_one([tk.tank.kinetic_energy() * tk.width if tk.kind == "vof" else 0.0 for tk in run.tanks])
 
 
 RECORDED = (
@@ -46,16 +40,16 @@ RECORDED = (
     Recorded(Series("eta", ("time",), "m", "wave elevation at the origin"), lambda run: run.wave_elevation),
     Recorded(Series("tank_load", ("time", "tank", "dof"), "N | N m", "each tank's load on the ship about the reference "
                                                                      "point, in excess of the frozen liquid's"),
-             lambda run: _or_one(run.tank_loads, (1, 6))),
+             lambda run: or_one(run.tank_loads, (1, 6))),
     Recorded(Series("probes", ("time", "probe"), "m", "the tanks' free-surface probes"),
-             lambda run: _or_one([v for tk in run.tanks for v in tk.probes().values()])),
+             lambda run: or_one([v for tk in run.tanks for v in tk.probes().values()])),
     Recorded(Series("pressure", ("time", "pressure_probe"), "Pa", "wall pressure relative to the gas at the tank roof's "
-                                                                  "centre"), lambda run: _or_one(run.wall_pressures[0])),
+                                                                  "centre"), lambda run: or_one(run.wall_pressures[0])),
     Recorded(Series("pressure_max", ("time", "pressure_probe"), "Pa", "the largest sub-step wall pressure since the "
-                                                                      "last row"), lambda run: _or_one(run.wall_pressures[1])),
+                                                                      "last row"), lambda run: or_one(run.wall_pressures[1])),
     Recorded(Series("pressure_wet", ("time", "pressure_probe"), "1", "the largest liquid volume fraction of the "
                                                                      "probe's cell over the sub-steps since the last row"),
-             lambda run: _or_one(run.wall_pressures[2])),
+             lambda run: or_one(run.wall_pressures[2])),
     Recorded(Series("tank_kinetic_energy", ("time", "tank"), "J", "each VOF tank's fluid kinetic energy relative to "
                                                                   "the tank (zero for a model without a flow)"),
              _kinetic_energy),
@@ -151,11 +145,6 @@ class RunRecorder:
         out["pressure_names"] = list(self.pressure_names)
         out["pressure_floors"] = list(self.pressure_floors)
         return out
-
-    @property
-    def dataset(self):
-        """The rows so far as one xarray.Dataset (what xarray.open_dataset reads of the file)."""
-        return self.history.dataset()
 
 
 def as_dataset(history, attrs=None):

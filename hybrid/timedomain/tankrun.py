@@ -47,7 +47,7 @@ from hybrid.input.case import CaseError, read_toml
 from vof2d import Fluid, Tank, TankMotion
 from vof2d.frame import origin_offset
 
-from .history import Fixed, History, Series, labels
+from .history import Fixed, History, Series, labels, or_one
 
 WATER = (1000.0, 1.0e-6)
 AIR = (1.0, 1.48e-5)
@@ -267,15 +267,10 @@ def tank_axes(tank, probes):
     return (Fixed("x", ("x",), np.asarray(tank.x_c, float), "m", "cell centre, across the tank from its centre line"),
             Fixed("y", ("y",), np.asarray(tank.y_c, float), "m", "cell centre, up from the tank's bottom"),
             labels("probe", [f"eta_{i + 1}" for i in range(len(probes))], "free-surface probe"),
-            Fixed("probe_x", ("probe",), _or_one(probes), "m", "the probe's position across the tank"),
+            Fixed("probe_x", ("probe",), or_one(probes), "m", "the probe's position across the tank"),
             labels("pressure_probe", [f"p{i + 1}" for i in range(len(pts))], "wall pressure probe"),
-            Fixed("pressure_probe_x", ("pressure_probe",), _or_one(pts[:, 0]), "m", "the probe's position, x"),
-            Fixed("pressure_probe_y", ("pressure_probe",), _or_one(pts[:, 1]), "m", "the probe's position, y"))
-
-
-def _or_one(values):
-    a = np.asarray(values, float)
-    return a if a.size else np.zeros(1)
+            Fixed("pressure_probe_x", ("pressure_probe",), or_one(pts[:, 0]), "m", "the probe's position, x"),
+            Fixed("pressure_probe_y", ("pressure_probe",), or_one(pts[:, 1]), "m", "the probe's position, y"))
 
 
 def run_tank(spec, out_h5=None, out_csv=None, progress=True):
@@ -345,9 +340,9 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
                 if snap:
                     snaps.append(tank.vof.c.copy())
                     snap_t.append(tank.t)
-                history.add("time", time=t_row, eta=_or_one(v[:len(probes)]), horizontal_force=v[len(probes)],
-                            vertical_force=v[len(probes) + 1], moment=v[len(probes) + 2], pressure=_or_one(v[len(v) - n_p:]),
-                            pressure_max=_or_one(p_max), pressure_wet=_or_one(p_wet), liquid_volume=extra[0],
+                history.add("time", time=t_row, eta=or_one(v[:len(probes)]), horizontal_force=v[len(probes)],
+                            vertical_force=v[len(probes) + 1], moment=v[len(probes) + 2], pressure=or_one(v[len(v) - n_p:]),
+                            pressure_max=or_one(p_max), pressure_wet=or_one(p_wet), liquid_volume=extra[0],
                             kinetic_energy=extra[1])
                 if snap:
                     history.add("snapshot_time", snapshot_time=tank.t, volume_fraction=snaps[-1])
