@@ -474,3 +474,16 @@ def test_the_fused_step_is_its_stages_called_one_by_one():
         assert np.array_equal(getattr(fused, name), getattr(split, name)), name
     assert np.array_equal(fused.vof.c, split.vof.c)
     assert np.max(np.abs(fused.u)) > 1e-3                 # it sloshed
+
+
+def test_the_kinetic_energy_is_the_face_sum_of_half_rho_u_squared_to_the_bit():
+    """vof2d.sums.kinetic_energy (one numba pass) against the numpy form on the MAC faces, each face's
+    density the mean of its two cells' and a wall face its cell's: the same double on random fields."""
+    rng = np.random.default_rng(3)
+    for cells in ((96, 68), (7, 5)):
+        t = Tank(47.0, 32.23, 5.8, cells)
+        t.vof.c[:] = rng.random(t.vof.c.shape)
+        t.u[:] = rng.standard_normal(t.u.shape)
+        t.v[:] = rng.standard_normal(t.v.shape)
+        ru, rv = t._face_densities(t.density())
+        assert t.kinetic_energy() == 0.5 * t.dx * t.dy * (np.sum(ru * t.u**2) + np.sum(rv * t.v**2))

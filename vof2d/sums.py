@@ -78,3 +78,26 @@ def mean(x):
     """x.mean() of a C-contiguous float64 array, as numpy forms it."""
     f = x.ravel()
     return _pairwise(f) / f.size
+
+
+@njit(cache=True, nogil=True)
+def kinetic_energy(c, u, v, rho_gas, rho_liquid, dx, dy, wu, wv):
+    """0.5 dx dy (sum rho_u u^2 + sum rho_v v^2) on the MAC grid, each face's density the mean of
+    its two cells' (a wall face its cell's), as vof2d.Tank.kinetic_energy forms it with numpy and
+    summed in numpy's order, so the same value to the bit; wu, wv: work arrays shaped as u, v.
+    One pass instead of numpy's six temporaries (42 -> a few us at 96 x 68, a row of every
+    coupling step of a run)."""
+    n0, n1 = c.shape
+    d = rho_liquid - rho_gas
+    for j in range(n1):
+        wu[0, j] = (rho_gas + d * c[0, j]) * (u[0, j] * u[0, j])
+        wu[n0, j] = (rho_gas + d * c[n0 - 1, j]) * (u[n0, j] * u[n0, j])
+    for i in range(1, n0):
+        for j in range(n1):
+            wu[i, j] = (0.5 * ((rho_gas + d * c[i, j]) + (rho_gas + d * c[i - 1, j]))) * (u[i, j] * u[i, j])
+    for i in range(n0):
+        wv[i, 0] = (rho_gas + d * c[i, 0]) * (v[i, 0] * v[i, 0])
+        wv[i, n1] = (rho_gas + d * c[i, n1 - 1]) * (v[i, n1] * v[i, n1])
+        for j in range(1, n1):
+            wv[i, j] = (0.5 * ((rho_gas + d * c[i, j]) + (rho_gas + d * c[i, j - 1]))) * (v[i, j] * v[i, j])
+    return 0.5 * dx * dy * (_pairwise(wu.ravel()) + _pairwise(wv.ravel()))

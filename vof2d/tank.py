@@ -48,6 +48,7 @@ from .stepping import (
     stable_step,
 )
 from .substep import finish, predict, substep_multigrid
+from .sums import kinetic_energy
 
 
 @dataclass(frozen=True)
@@ -486,9 +487,12 @@ class Tank:
         return float(0.5 * (self.liquid.density - self.gas.density) * self.g * np.sum(col**2) * self.dx)
 
     def kinetic_energy(self):
-        rho = self.density()
-        ru, rv = self._face_densities(rho)
-        return 0.5 * self.dx * self.dy * (np.sum(ru * self.u**2) + np.sum(rv * self.v**2))
+        """J/m: 0.5 sum rho |u|^2 over the faces, relative to the tank (vof2d.sums.kinetic_energy: the
+        numpy form's value to the bit, in one pass)."""
+        if getattr(self, "_ke_work", None) is None:
+            self._ke_work = (np.empty_like(self.u), np.empty_like(self.v))
+        return kinetic_energy(self.vof.c, self.u, self.v, self.gas.density, self.liquid.density, self.dx, self.dy,
+                              *self._ke_work)
 
     def surface_elevation(self, x):
         """Free-surface elevation above fill_depth at the tank abscissae x (m): column liquid height."""
