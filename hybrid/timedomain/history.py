@@ -127,7 +127,7 @@ class History:
         if len(values) != len(names) or any(n not in values for n in names):
             raise KeyError(f"a row on {dim!r} takes {', '.join(names)}; got {', '.join(values)}")
         for n in names:
-            self._rows[n].append(np.asarray(values[n], float))
+            self._rows[n].append(np.array(values[n], float))      # a copy: a model may reuse its arrays
         if self.path and len(self._rows[names[0]]) - self._written[dim] >= self.flush_every:
             self.flush()
 
