@@ -172,3 +172,78 @@ def test_hybrid_bem_exports_the_database_and_a_case_runs_on_the_export(native, t
                      "--out", str(tmp_path / name)]) == 0
         rows[name] = np.loadtxt(tmp_path / name / "rao.csv", delimiter=",", skiprows=1, usecols=range(13))
     np.testing.assert_allclose(rows["named"], rows["native"], rtol=1e-12, atol=1e-12)
+
+
+def test_a_barge_exported_by_capytaine_runs_through_the_case_key(tmp_path):
+    """A 24 x 8 x 3 m stadium barge solved by Capytaine in the test (8 frequencies, 90 and 180 deg),
+    written by capytaine.io.wamit.export_to_wamit and named by a case: its frequency-domain RAOs
+    (no tanks, roll damping 10 %) against the same solution read directly (from_capytaine) with
+    the case's mass. Heave in head seas within 1e-5 of its peak; pitch, sway and roll within 1 %
+    (measured 0.36 %, 0.06 % and 0.83 %): the export's .1 file is the transpose of WAMIT's A_ij
+    (above), and the BEM's asymmetry of the couplings on this mesh is what moves them. The same
+    files with the .1 file's I and J swapped give every one of them within 1e-5."""
+    import capytaine as cpt
+    from bodies import SMALL_BARGE
+    from capytaine.io.wamit import export_to_wamit
+
+    from irf.readers import from_capytaine
+
+    mesh, lid = SMALL_BARGE.meshes(1.2)
+    volume = SMALL_BARGE.mesh_volume(1.2)
+    cog = (0.0, 0.0, -0.5)
+    body = cpt.FloatingBody(mesh=mesh, lid_mesh=lid, dofs=cpt.rigid_body_dofs(rotation_center=cog),
+                            center_of_mass=cog, mass=1025.0 * volume)
+    body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=1025.0)
+    omegas = np.linspace(0.3, 2.0, 8)
+    problems = [cpt.RadiationProblem(body=body, radiating_dof=d, omega=w, rho=1025.0) for w in omegas for d in body.dofs]
+    problems += [cpt.DiffractionProblem(body=body, wave_direction=b, omega=w, rho=1025.0) for w in omegas
+                 for b in (math.pi / 2, math.pi)]
+    ds = cpt.assemble_dataset(cpt.BEMSolver().solve_all(problems, progress_bar=False, _check_wavelength=False))
+    ds = ds.assign(hydrostatic_stiffness=body.hydrostatic_stiffness)
+    export_to_wamit(ds, str(tmp_path / "barge"), exports=("1", "3", "hst"))
+    text = f"""[case]
+name = "barge"
+[environment]
+rho = 1025.0
+g = 9.81
+water_depth = inf
+[hull]
+kind = "stadium"
+length = 24.0
+beam = 8.0
+draught = 3.0
+depth = 6.0
+displacement = {volume!r}
+panel_size = 1.2
+[mass]
+KG = 2.5
+radii_of_gyration = [2.8, 6.0, 6.0]
+[bem]
+database = "barge"
+headings_deg = [90.0, 180.0]
+infinite_frequency = false
+omega = [{", ".join(repr(float(w)) for w in omegas)}]
+[irf]
+t_max = 60.0
+"""
+    (tmp_path / "barge.toml").write_text(text)
+    case = load_case(tmp_path / "barge.toml")
+    named = Setup.build(case, model="none", roll_damping_ratio=0.1, progress=False)
+    direct = from_capytaine(ds)
+    direct.inertia_matrix = named.ship.database.inertia_matrix          # the case's mass, as the named one
+    native = Setup.build(case, model="none", roll_damping_ratio=0.1, db=direct)
+    w = np.linspace(0.35, 1.9, 32)
+    for heading, i, tol in ((180.0, 2, 1e-5), (180.0, 4, 0.01), (90.0, 1, 0.01), (90.0, 3, 0.01)):
+        a, b = frequency_domain(named, w, heading)[:, i], frequency_domain(native, w, heading)[:, i]
+        err = np.abs(a - b).max() / np.abs(b).max()
+        assert err < tol, (heading, i, err)
+    # the cause: I and J of the .1 file swapped back, the named database is the solution itself
+    rows = [ln.split() for ln in (tmp_path / "barge.1").read_text().splitlines() if ln.strip()]
+    (tmp_path / "swapped.1").write_text("\n".join(" ".join([r[0], r[2], r[1], *r[3:]]) for r in rows) + "\n")
+    for ext in (".3", ".hst"):
+        (tmp_path / f"swapped{ext}").write_text((tmp_path / f"barge{ext}").read_text())
+    (tmp_path / "swapped.toml").write_text(text.replace('database = "barge"', 'database = "swapped"'))
+    swapped = Setup.build(load_case(tmp_path / "swapped.toml"), model="none", roll_damping_ratio=0.1, progress=False)
+    for heading, i in ((180.0, 2), (180.0, 4), (90.0, 1), (90.0, 3)):
+        a, b = frequency_domain(swapped, w, heading)[:, i], frequency_domain(native, w, heading)[:, i]
+        assert np.abs(a - b).max() < 1e-5 * np.abs(b).max(), (heading, i)
