@@ -1,7 +1,7 @@
 """The FPSO's own database (cases/fpso.bem.h5, 3.4 m panels) written out for other tools and read
 back through a case that names it (issue 29, point 1): for each way out (Capytaine NetCDF,
 WAMIT files with ULEN 1 m), the frequency-domain RAO of every DOF at both headings and 0.30 to
-1.75 rad/s with linear tanks at 18 %, and a 300 s time-domain run at 0.6 rad/s with linear tanks,
+1.75 rad/s with linear tanks at 18 %, and a time-domain run at 0.6 rad/s (at most 300 s),
 against the native case, in parts of each DOF's peak.
 
     python benchmarks/database_round_trip.py
@@ -59,7 +59,7 @@ def main():
             td = run_regular(setup, 0.6, max_duration=300.0).rao
             td_err = np.abs(td - td_native).max() / np.abs(td_native).max()
             print(f"{way}: frequency domain, {w.size} frequencies x 2 headings, largest difference {e:.2e} of its "
-                  f"peak ({dof}, heading {h:g} deg); time domain at 0.6 rad/s (300 s, linear tanks 18 %): "
+                  f"peak ({dof}, heading {h:g} deg); time domain at 0.6 rad/s (a regular run to its answer, at most 300 s, linear tanks 18 %): "
                   f"{td_err:.2e} of the largest DOF")
     print(f"native time-domain run: {td_cost:.1f} s of CPU")
 
