@@ -30,7 +30,8 @@ def main():
     from irf import DOFS
     from irf.writers import write_capytaine_netcdf, write_wamit
 
-    print("\n".join(header("python benchmarks/database_round_trip.py", commit(), "printed by: benchmarks/database_round_trip.py")))
+    print("\n".join(header("python benchmarks/database_round_trip.py", commit(),
+                            "printed by: benchmarks/database_round_trip.py")))
     case = load_case(CASE)
     db, _, _ = bem_database(case, progress=False)
     w = np.linspace(0.30, 1.75, 59)
@@ -59,8 +60,8 @@ def main():
             td = run_regular(setup, 0.6, max_duration=300.0).rao
             td_err = np.abs(td - td_native).max() / np.abs(td_native).max()
             print(f"{way}: frequency domain, {w.size} frequencies x 2 headings, largest difference {e:.2e} of its "
-                  f"peak ({dof}, heading {h:g} deg); time domain at 0.6 rad/s (a regular run to its answer, at most 300 s, linear tanks 18 %): "
-                  f"{td_err:.2e} of the largest DOF")
+                  f"peak ({dof}, heading {h:g} deg); time domain at 0.6 rad/s (a regular run to its answer, at most "
+                  f"300 s, linear tanks 18 %): {td_err:.2e} of the largest DOF")
     print(f"native time-domain run: {td_cost:.1f} s of CPU")
 
 
