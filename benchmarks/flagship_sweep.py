@@ -50,7 +50,7 @@ def specs_in_order(cells, start="rest"):
     out = []
     for first in range(3):
         for fill in FILLS:
-            out += [RunSpec(float(w), "vof", fill, 90.0, None, vof_cells=tuple(cells), max_duration=MAX_DURATION,
+            out += [RunSpec(float(w), model="vof", fill=fill, vof_cells=tuple(cells), max_duration=MAX_DURATION,
                             start=start) for w in OMEGAS[first::3]]
     return out
 
@@ -61,7 +61,8 @@ def _roll_deg(r):
 
 
 def multisine_specs(cells):
-    return [MultisineSpec(MS_HS, float(MS_PERIOD), MS_BAND, float(MS_DURATION), "vof", fill, vof_cells=tuple(cells))
+    return [MultisineSpec(MS_HS, float(MS_PERIOD), MS_BAND, float(MS_DURATION), model="vof", fill=fill,
+                          vof_cells=tuple(cells))
             for fill in FILLS]
 
 

@@ -77,7 +77,7 @@ def point(s):
 
 
 def coupled_spec(omega, fill, cells, max_substep=None):
-    return RunSpec(omega, "vof", fill, 90.0, None, vof_cells=tuple(cells), max_duration=MAX_DURATION, start="periodic",
+    return RunSpec(omega, model="vof", fill=fill, vof_cells=tuple(cells), max_duration=MAX_DURATION, start="periodic",
                    vof_max_substep=max_substep)
 
 

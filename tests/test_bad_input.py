@@ -185,7 +185,7 @@ def test_a_sweep_whose_runs_all_fail_ends_in_one_line(tmp_path):
     from hybrid.studies.failures import failure
     from hybrid.studies.sweep import RunSpec, SweepError
 
-    failed = {RunSpec(w, "linear", 0.18): "ValueError: something\nover two lines" for w in (0.4, 0.5)}
+    failed = {RunSpec(w, model="linear", fill=0.18): "ValueError: something\nover two lines" for w in (0.4, 0.5)}
     code, line = failure(SweepError(failed, 2, tmp_path))
     assert code == 1 and "\n" not in line
     assert line.startswith("2 of 2 runs failed, the first (linear_fill18_h90_w0.4000) with ValueError: something")

@@ -11,12 +11,12 @@ from hybrid.timedomain.results import IrregularResult, RegularResult
 
 
 def specs(omegas):
-    return [RunSpec(float(w), "linear", 0.37, 90.0, 1.0) for w in omegas]
+    return [RunSpec(float(w), 90.0, 1.0, model="linear", fill=0.37) for w in omegas]
 
 
 def test_keys_are_unique_and_readable():
-    a = RunSpec(0.5, "vof", 0.18, 90.0, 0.25, vof_cells=(24, 17))
-    b = RunSpec(0.5, "vof", 0.18, 90.0, 1.0, vof_cells=(24, 17))
+    a = RunSpec(0.5, 90.0, 0.25, model="vof", fill=0.18, vof_cells=(24, 17))
+    b = RunSpec(0.5, 90.0, 1.0, model="vof", fill=0.18, vof_cells=(24, 17))
     assert a.key == "vof_fill18_h90_a0.25_c24x17_w0.5000" and a.key != b.key
 
 
@@ -25,7 +25,7 @@ def test_a_failed_run_does_not_stop_the_others(coarse_fpso, tmp_path):
     SweepError names the failed run and why; a rerun of the good ones reads them back."""
     case, _ = coarse_fpso
     good = specs([0.45, 0.7])
-    bad = RunSpec(0.5, "no-such-model", 0.37, 90.0, 1.0)
+    bad = RunSpec(0.5, 90.0, 1.0, model="no-such-model", fill=0.37)
     out = tmp_path / "sweep"
     with pytest.raises(SweepError, match=r"1 of 3 runs failed(.|\n)*no-such-model"):
         run_sweep(case.path, [good[0], bad, good[1]], out, progress=False)
@@ -164,7 +164,7 @@ def test_multisine_run_in_a_sweep_gives_the_frequency_domain_rao(coarse_fpso, tm
 
     case, db = coarse_fpso
     period = 2 * np.pi / 0.05
-    spec = MultisineSpec(2.0, period, (0.29, 1.17), 200.0 + 2 * period, "linear", 0.37)
+    spec = MultisineSpec(2.0, period, (0.29, 1.17), 200.0 + 2 * period, model="linear", fill=0.37)
     assert spec.key.startswith("linear_fill37_h90_ms-hs2-p125.66") and spec.key != specs([0.5])[0].key
     out = tmp_path / "ms"
     (r,) = run_sweep(case.path, [spec], out, progress=False)

@@ -72,8 +72,9 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
         for fill in fills:
             frozen = Setup.build(case, fill=fill, model="rigid", progress=progress)
             linear = Setup.build(case, fill=fill, model="linear", progress=progress)
-            specs += [RunSpec(float(w), "linear", fill, heading, amplitude) for w in grid[name]]
-            specs += [RunSpec(float(w), "vof", fill, heading, amplitude, vof_cells=tuple(cells),
+            specs += [RunSpec(float(w), heading_deg=heading, amplitude=amplitude, model="linear", fill=fill)
+                      for w in grid[name]]
+            specs += [RunSpec(float(w), heading_deg=heading, amplitude=amplitude, model="vof", fill=fill, vof_cells=tuple(cells),
                               max_duration=grid.get("vof_max_duration"), start=grid.get("vof_start", "rest"))
                       for w in vof_frequencies(case, grid, name, fill)]
             if name in grid.get("multisine", {}):

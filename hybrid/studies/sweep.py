@@ -67,19 +67,32 @@ def _key_parts(spec, after_heading=()):
     return parts
 
 
-@dataclass(frozen=True)
-class RunSpec:
-    omega: float                     # rad/s
+@dataclass(frozen=True, kw_only=True)
+class OfVariant:
+    """The fields of a variant (hybrid.model.variant.Variant, the same names) that every spec has,
+    given by keyword. A spec keeps them as its own fields rather than one Variant field, so that
+    its provenance digest (hybrid.studies.provenance.digest: the fields by name) and the results
+    stored under it stay what they were."""
     model: str = "linear"            # tank model
     fill: float | None = None
-    heading_deg: float = 90.0
-    amplitude: float | None = None   # m (None: the case's)
     tank_damping_ratio: float | None = None
     roll_damping_ratio: float | None = None
     vof_cells: tuple | None = None
+    vof_max_substep: float | None = None   # s: the VOF sub-step held below this (None: CFL and body force alone)
+
+    @property
+    def variant(self):
+        """Its ship and tanks as one record (hybrid.model.variant.Variant): the key of the Setup it shares."""
+        return Variant.of(self)
+
+
+@dataclass(frozen=True)
+class RunSpec(OfVariant):
+    omega: float                     # rad/s
+    heading_deg: float = 90.0
+    amplitude: float | None = None   # m (None: the case's)
     max_duration: float | None = None   # s (None: the case's)
     start: str = "rest"              # or "periodic": on the frequency-domain solution (runs.run_regular)
-    vof_max_substep: float | None = None   # s: the VOF sub-step held below this (None: CFL and body force alone)
 
     __post_init__ = _check_spec
 
@@ -99,14 +112,9 @@ class RunSpec:
         parts.append(f"w{exact(self.omega, 4)}")
         return "_".join(parts)
 
-    @property
-    def variant(self):
-        """Its ship and tanks as one record (hybrid.model.variant.Variant): the key of the Setup it shares."""
-        return Variant.of(self)
-
 
 @dataclass(frozen=True)
-class MultisineSpec:
+class MultisineSpec(OfVariant):
     """A one-run RAO: a periodic white-noise sea (random-phase multisine on the harmonics of
     `period` inside `band`, significant height hs) run for `duration` and analysed over its last
     whole periods (hybrid.timedomain.runs.run_irregular). The coupling step is the largest that divides the
@@ -115,14 +123,8 @@ class MultisineSpec:
     period: float                    # s: the RAO's frequency spacing is 2 pi / period
     band: tuple                      # rad/s
     duration: float                  # s
-    model: str = "linear"
-    fill: float | None = None
     heading_deg: float = 90.0
     seed: int = 1
-    tank_damping_ratio: float | None = None
-    roll_damping_ratio: float | None = None
-    vof_cells: tuple | None = None
-    vof_max_substep: float | None = None
 
     __post_init__ = _check_spec
 
@@ -132,7 +134,6 @@ class MultisineSpec:
         parts.append(f"ms-hs{self.hs:g}-p{self.period:.2f}-b{self.band[0]:g}-{self.band[1]:g}-s{self.seed}-d{self.duration:g}")
         return "_".join(parts)
 
-    variant = RunSpec.variant
 
     @classmethod
     def on_grid(cls, spacing, lo, hi, db_omega, *, hs=4.0, periods=2, **kw):
@@ -154,7 +155,7 @@ class MultisineSpec:
 
 
 @dataclass(frozen=True)
-class SeaStateSpec:
+class SeaStateSpec(OfVariant):
     """One realisation of a sea state (hybrid.timedomain.runs.run_sea): the sea (hybrid.model.seastate.SeaState's
     fields), its heading and duration, and the seed: SeedSequence(entropy, spawn_key=(index,))."""
     hs: float | None                 # m (None: a table's own)
@@ -165,13 +166,7 @@ class SeaStateSpec:
     peak_enhancement: float = 3.3
     spectrum: str = "jonswap"
     table: tuple | None = None       # ((omega, ...), (S, ...)) rad/s, m^2 s/rad for spectrum "table"
-    model: str = "linear"
-    fill: float | None = None
     heading_deg: float = 90.0
-    tank_damping_ratio: float | None = None
-    roll_damping_ratio: float | None = None
-    vof_cells: tuple | None = None
-    vof_max_substep: float | None = None
 
     __post_init__ = _check_spec
 
@@ -186,7 +181,6 @@ class SeaStateSpec:
         parts.append(f"sea-{self.sea().words()}-d{self.duration:g}-e{self.entropy}-r{self.index}")
         return "_".join(parts)
 
-    variant = RunSpec.variant
 
 
 _setups = {}
