@@ -97,11 +97,9 @@ def check_against_case(db: HydroDatabase, case: Case, where, kind):
     if not c33 > 0:
         raise CaseError(f"{where}: its heave stiffness C33 is {c33:g} N/m; a floating ship's is positive: the "
                         "file's hydrostatics are missing or wrong (a WAMIT run needs its STEM.hst)")
-    gm = c44 / (case.rho * case.g * mass / case.rho)
-    h = case.hull
-    if h.kind == "stadium":
-        bm = ((h.length - h.beam) * h.beam**3 / 12 + math.pi * h.beam**4 / 64) / (mass / case.rho)
-        low, high = 0.5 * h.draught + bm - case.mass.kg, 0.6 * h.draught + bm - case.mass.kg
+    gm = c44 / (case.g * mass)                       # C44 / (rho g V), V = mass / rho
+    if case.hull.kind == "stadium":
+        low, high = case.hull.stadium_gm_range(case.mass.kg, mass / case.rho)
         tol = 0.05 * high
         if not low - tol <= gm <= high + tol:
             raise CaseError(f"{where}: its roll stiffness gives GM = C44 / (rho g V) = {gm:.4g} m, outside the "

@@ -147,6 +147,17 @@ class Hull:
     lid_depth: float = 0.0            # m below the waterline
     depth: float = math.nan           # m, moulded depth keel to deck: the tanks' tops must be below it
 
+    def stadium_bm(self, volume):
+        """m: BM = I_T / V of the stadium waterplane (a midbody of L - B between semicircles) at
+        displaced volume V (m^3)."""
+        return ((self.length - self.beam) * self.beam**3 / 12 + math.pi * self.beam**4 / 64) / volume
+
+    def stadium_gm_range(self, kg, volume):
+        """(m, m): the GM a stadium hull can have at KG kg and volume V: KB between a box section's
+        0.5 T and 0.6 T (a semicircular section's 0.58 T), BM its waterplane's (stadium_bm)."""
+        bm = self.stadium_bm(volume)
+        return 0.5 * self.draught + bm - kg, 0.6 * self.draught + bm - kg
+
 
 @dataclass(frozen=True)
 class Mass:
@@ -407,14 +418,12 @@ def load_case(path):
     if not mass.kg < (hull.depth if math.isfinite(hull.depth) else math.inf):
         raise CaseError(f"{path}: [mass] KG {mass.kg} m is above the deck ([hull] depth {hull.depth} m)")
     if kind == "stadium":
-        # before any BEM: GM can be no larger than KB + BM with KB <= 0.6 T (a semicircular section's
-        # 0.58 T; a box's 0.5 T) and BM the stadium waterplane's I_T / V (FPSO: bound 19.5 m, BEM 18.2 m)
-        i_t = (hull.length - hull.beam) * hull.beam**3 / 12 + math.pi * hull.beam**4 / 64
-        gm_max = 0.6 * hull.draught + i_t / hull.displacement - mass.kg
+        # before any BEM: GM can be no larger than KB + BM with KB <= 0.6 T (FPSO: bound 19.5 m, BEM 18.2 m)
+        _, gm_max = hull.stadium_gm_range(mass.kg, hull.displacement)
         if gm_max <= 0:
             raise CaseError(f"{path}: [mass] KG {mass.kg} m capsizes the hull: its GM is at most {gm_max:.3g} m "
-                            f"(KB <= {0.6 * hull.draught:.3g} m, BM = {i_t / hull.displacement:.3g} m); lower KG below "
-                            f"{mass.kg + gm_max:.3g} m")
+                            f"(KB <= {0.6 * hull.draught:.3g} m, BM = {hull.stadium_bm(hull.displacement):.3g} m); "
+                            f"lower KG below {mass.kg + gm_max:.3g} m")
 
     b = root.table("bem")
     bem = Bem(_frequencies(b), tuple(b.get("headings_deg", list, [90.0, 180.0], quantity="heading_deg")),

@@ -182,10 +182,6 @@ class History:
             out[s.name] = np.asarray(rows) if rows else np.zeros((0,) + tuple(self._size[d] for d in s.dims[1:]))
         return out
 
-    def dataset(self, attrs=None):
-        """The rows so far as one xarray.Dataset, the same the file opens as."""
-        return to_dataset(self.arrays(), self.series, self.fixed, attrs)
-
 
 def to_dataset(arrays, series, fixed=(), attrs=None):
     """An xarray.Dataset of `arrays` ({name: array}) described by Series and Fixed variables: the

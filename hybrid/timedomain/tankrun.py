@@ -47,7 +47,7 @@ from hybrid.input.case import CaseError, read_toml
 from vof2d import Fluid, Tank, TankMotion
 from vof2d.frame import origin_offset
 
-from .history import Fixed, History, Series, labels, or_one
+from .history import Fixed, History, Series, labels, or_one, to_dataset
 
 WATER = (1000.0, 1.0e-6)
 AIR = (1.0, 1.48e-5)
@@ -293,7 +293,7 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
                + [f"p_{i + 1}_wet" for i in range(n_p)])
     fcsv = open(out_csv, "w", newline="") if out_csv else None
     writer = csv.writer(fcsv) if fcsv else None
-    rows, snaps, snap_t = [], [], []
+    rows = []
     history = History(out_h5, "shipslosh-tank", tank_series(), tank_axes(tank, probes),
                       attrs={"input_toml": spec["source"], "time_step_s": step}, flush_every=1 << 30)
     written = [time.perf_counter()]                  # when the file was last written
@@ -336,16 +336,12 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
                 if writer:
                     writer.writerow([f"{x:.9g}" for x in row])
                     fcsv.flush()
-                snap = k % snap_every == 0 or k == n_out - 1
-                if snap:
-                    snaps.append(tank.vof.c.copy())
-                    snap_t.append(tank.t)
                 history.add("time", time=t_row, eta=or_one(v[:len(probes)]), horizontal_force=v[len(probes)],
                             vertical_force=v[len(probes) + 1], moment=v[len(probes) + 2], pressure=or_one(v[len(v) - n_p:]),
                             pressure_max=or_one(p_max), pressure_wet=or_one(p_wet), liquid_volume=extra[0],
                             kinetic_energy=extra[1])
-                if snap:
-                    history.add("snapshot_time", snapshot_time=tank.t, volume_fraction=snaps[-1])
+                if k % snap_every == 0 or k == n_out - 1:         # the history keeps its own copy
+                    history.add("snapshot_time", snapshot_time=tank.t, volume_fraction=tank.vof.c)
                 if out_h5 and time.perf_counter() - written[0] > WRITE_EVERY_S:
                     history.flush()
                     written[0] = time.perf_counter()
@@ -357,8 +353,11 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
         if fcsv:
             fcsv.close()
     rows = np.array(rows)
-    result = {"dataset": history.dataset({"input_toml": spec["source"], "time_step_s": step}),
-              "columns": columns, "rows": rows, "snapshots": snaps, "snapshot_times": snap_t, "time_step": step,
+    kept = history.arrays()
+    result = {"dataset": to_dataset(kept, history.series, history.fixed, {"input_toml": spec["source"],
+                                                                         "time_step_s": step}),
+              "columns": columns, "rows": rows, "snapshots": list(kept["volume_fraction"]),
+              "snapshot_times": list(kept["snapshot_time"]), "time_step": step,
               "x": tank.x_c, "y": tank.y_c, "breadth": tank.breadth, "height": tank.height,
               "pressure_probes": tank.pressure_probes, "impacts": []}
     if n_p and len(rows):
