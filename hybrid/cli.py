@@ -59,6 +59,8 @@ def cmd_irf(args):
 
 
 def cmd_tank(args):
+    import numpy as np
+
     from hybrid.timedomain.tankrun import load_tank_case, plot_tank_run, run_tank
     from vof2d import TankError
 
@@ -75,9 +77,10 @@ def cmd_tank(args):
     except TankError as e:
         print(f"error: {e}; results up to the failure are in {out}", file=sys.stderr)
         return 1
-    ds = result["dataset"]
+    rows, cols = result["rows"], result["columns"]
     print(f"liquid volume drift {abs(t.liquid_volume() - t.volume0) / t.volume0:.2e}, "
-          f"max |F_h| {float(abs(ds.horizontal_force).max()):.4g} N/m, max |M| {float(abs(ds.moment).max()):.4g} N m/m")
+          f"max |F_h| {np.abs(rows[:, cols.index('Fh_N_per_m')]).max():.4g} N/m, "
+          f"max |M| {np.abs(rows[:, cols.index('M_Nm_per_m')]).max():.4g} N m/m")
     for s in result["impacts"]:
         print(s.line())
     if args.plot:

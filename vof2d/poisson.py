@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
-from scipy.linalg import cho_solve_banded, cholesky_banded
 
 # Relative residual multigrid-CG is iterated to inside a tank sub-step: the projected velocity's
 # leftover divergence is then removed exactly by close_divergence, so the volume does not need
@@ -126,6 +125,9 @@ class PressureSolver:
         return self._band(bu, bv, rhs, k)
 
     def _band(self, bu, bv, rhs, k):
+        # scipy imported here, as splu below: a multigrid run (every case's default) never loads it
+        from scipy.linalg import cho_solve_banded, cholesky_banded
+
         shape = rhs.shape
         c = cholesky_banded(_banded(bu, bv, k), lower=False, check_finite=False)
         b = -rhs.ravel().copy()

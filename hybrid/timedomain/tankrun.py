@@ -47,7 +47,7 @@ from hybrid.input.case import CaseError, read_toml
 from vof2d import Fluid, Tank, TankMotion
 from vof2d.frame import origin_offset
 
-from .history import Fixed, History, Series, labels, or_one, to_dataset
+from .history import Fixed, History, Series, labels, or_one
 
 WATER = (1000.0, 1.0e-6)
 AIR = (1.0, 1.48e-5)
@@ -354,9 +354,7 @@ def run_tank(spec, out_h5=None, out_csv=None, progress=True):
             fcsv.close()
     rows = np.array(rows)
     kept = history.arrays()
-    result = {"dataset": to_dataset(kept, history.series, history.fixed, {"input_toml": spec["source"],
-                                                                         "time_step_s": step}),
-              "columns": columns, "rows": rows, "snapshots": list(kept["volume_fraction"]),
+    result = {"columns": columns, "rows": rows, "snapshots": list(kept["volume_fraction"]),
               "snapshot_times": list(kept["snapshot_time"]), "time_step": step,
               "x": tank.x_c, "y": tank.y_c, "breadth": tank.breadth, "height": tank.height,
               "pressure_probes": tank.pressure_probes, "impacts": []}
