@@ -103,6 +103,33 @@ def test_an_edited_case_is_run_again_and_says_why(coarse_fpso, tmp_path, capsys)
     assert raos(again) == raos(after) and "again" not in capsys.readouterr().out
 
 
+def test_a_callers_setup_is_shared_only_while_its_case_is_unchanged(coarse_fpso, tmp_path, monkeypatch):
+    """run_sweep(setups=[...]): the runs of that Setup's variant start from it instead of building
+    their own, with the same records as runs whose Setup the sweep built (two linear runs near the
+    roll peak); once the case file is edited, the old Setup is not used for the new case."""
+    from hybrid.input.case import load_case
+    from hybrid.model.setup import Setup
+    from hybrid.studies import sweep
+
+    case, _ = coarse_fpso
+    path = case_copy(case, tmp_path / "a")
+    todo = specs([0.45, 0.5])
+    monkeypatch.setattr(sweep, "_setups", {})
+    built = run_sweep(path, todo, tmp_path / "built", progress=False)
+    made = list(sweep._setups.values())
+    assert len(made) == 1
+    mine = Setup.for_variant(load_case(path), todo[0].variant)
+    monkeypatch.setattr(sweep, "_setups", {})
+    shared = run_sweep(path, todo, tmp_path / "shared", progress=False, setups=[mine])
+    assert [v is mine for v in sweep._setups.values()] == [True]      # no Setup of its own was built
+    assert raos(shared) == raos(built)
+    path.write_text(path.read_text().replace("roll_damping_ratio = 0.10", "roll_damping_ratio = 0.30"))
+    monkeypatch.setattr(sweep, "_setups", {})
+    edited = run_sweep(path, todo, tmp_path / "shared", progress=False, setups=[mine])
+    assert [v is mine for v in sweep._setups.values()] == [False]     # the edited case's own
+    assert abs(edited[0].rao[3]) < 0.9 * abs(shared[0].rao[3])    # three times the damping, as the file now says
+
+
 def test_two_cases_share_one_out_and_keep_their_own_results(coarse_fpso, tmp_path, capsys):
     case, _ = coarse_fpso
     a, b = case_copy(case, tmp_path / "a"), case_copy(case, tmp_path / "b", roll_ratio=0.3)

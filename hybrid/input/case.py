@@ -259,13 +259,14 @@ class Case:
 
     def bem_key(self):
         """Hash of everything that changes the BEM result."""
-        import capytaine
+        # Capytaine's version read from its metadata: importing it costs a second of every command
+        from importlib.metadata import version
 
         mass = {k: v for k, v in asdict(self.mass).items() if k != "includes_tank_liquid"}   # not a BEM input
         hull = {k: v for k, v in asdict(self.hull).items() if k != "depth"}     # above the waterline: not a BEM input
         payload = {"hull": hull, "mass": mass, "bem": asdict(self.bem),
                    "rho": self.rho, "g": self.g, "depth": repr(self.water_depth),
-                   "capytaine": capytaine.__version__, "bem_version": BEM_VERSION}
+                   "capytaine": version("capytaine"), "bem_version": BEM_VERSION}
         if self.hull.kind == "mesh":
             payload["mesh_sha"] = hashlib.sha256(Path(self.hull.mesh_file).read_bytes()).hexdigest()
         return hashlib.sha256(json.dumps(payload, sort_keys=True, default=str).encode()).hexdigest()[:16]

@@ -65,13 +65,14 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
     out.mkdir(parents=True, exist_ok=True)
     cells = grid["cells"] or case.tank_model.vof_cells
     fine = np.round(np.linspace(0.25, 1.2, 191), 5)
-    specs, curves = [], {}
+    specs, curves, shared = [], {}, []
     for name, heading, dof, _ in HEADINGS:
         if name not in headings:
             continue
         for fill in fills:
             frozen = Setup.build(case, fill=fill, model="rigid", progress=progress)
             linear = Setup.build(case, fill=fill, model="linear", progress=progress)
+            shared.append(linear)
             specs += [RunSpec(float(w), heading_deg=heading, amplitude=amplitude, model="linear", fill=fill)
                       for w in grid[name]]
             specs += [RunSpec(float(w), heading_deg=heading, amplitude=amplitude, model="vof", fill=fill, vof_cells=tuple(cells),
@@ -90,7 +91,7 @@ def compare(case, *, fills=None, quick=False, out, jobs=1, scheduler=None, ampli
               f"runs with linear tanks, {n_vof} with VOF sections of {cells[0]} x {cells[1]} cells and {n_ms} "
               f"multisine run(s), on {scheduler or f'{jobs} process(es)'}, each kept in {out / 'runs'}", flush=True)
     results = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
-                        desc="compare (time domain)")
+                        desc="compare (time domain)", setups=shared)
     multisine_count = {}
     for spec, r in zip(specs, results):
         name = "beam" if spec.heading_deg == 90.0 else "head"

@@ -39,14 +39,14 @@ def rao_curve(setup, domain, omegas, out, *, heading_deg=90.0, amplitude=None, s
               f"of the spacing; period {spec.period:.1f} s), Hs {spec.hs:g} m, {spec.duration:.0f} s simulated",
               flush=True)
         (r,) = run_sweep(case.path, [spec], out, jobs=1, scheduler=scheduler, progress=progress,
-                         desc="RAO (multisine)")
+                         desc="RAO (multisine)", setups=[setup])
         w, rao, coherence = spec.curve(r)
         return w, rao, coherence, {"unsettled": [], "implausible": [("in the multisine run", r.implausible)]
                                    if r.implausible else [], "hs": spec.hs, "settled": np.ones(len(w), bool)}
     specs = [RunSpec(float(w), heading_deg=heading_deg, amplitude=amplitude, max_duration=max_duration, start=start,
                      **setup.variant.fields()) for w in omegas]
     res = run_sweep(case.path, specs, out, jobs=jobs, scheduler=scheduler, progress=progress,
-                    desc="RAO (time domain)")
+                    desc="RAO (time domain)", setups=[setup])
     return omegas, np.array([r.rao for r in res]), None, {
         "unsettled": [r.omega for r in res if not r.settled],
         "unsettled_states": [r.state for r in res if not r.settled],

@@ -193,6 +193,29 @@ class SeaStateSpec(OfVariant):
 _setups = {}
 
 
+def _share(setups, specs, provs):
+    """Put the caller's Setups where run_one looks for them, under the key it would build them for:
+    only a Setup of the case and database as they are now (a case edited since it was built is not
+    shared: its runs build their own)."""
+    from .provenance import case_hash, database_hash
+
+    for st in setups:
+        made = (case_hash(st.case), database_hash(st.ship.database))
+        for s in specs:
+            if s.variant == st.variant and (provs[s].case, provs[s].database) == made:
+                _setups[made + (s.variant,)] = st
+
+
+def _free_modes_before_fork(todo, provs):
+    """The free modes of the shared Setups (Setup.free_modes), which every regular or sea run asks
+    for first, found here once for the pool's workers to inherit instead of each finding them (1.5
+    s of the FPSO's; the scipy.signal it imports is the one the caller's curve needs afterwards)."""
+    for s in todo:
+        st = _setups.get((provs[s].case, provs[s].database, s.variant))
+        if st is not None and not isinstance(s, MultisineSpec):
+            st.free_modes(s.heading_deg)
+
+
 def _stem(spec, prov):
     return f"{spec.key}_{prov.key}"
 
@@ -387,18 +410,23 @@ class SchedulerError(RuntimeError):
     """The Dask scheduler cannot be reached or has no worker."""
 
 
-def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, desc="runs"):
+def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, desc="runs", setups=()):
     """All specs' records (hybrid.timedomain.results) in the order given; finished ones are read back. A run that
     fails does not stop the others: they go on, and at the end one SweepError names every failed
     run and why (its time histories so far stay in its .h5; a rerun tries it again). Ctrl-C drops
     what is queued, stops the runs in flight and raises KeyboardInterrupt; what finished is kept.
-    Paths are made absolute here, so workers in any directory read the case and write to `out`."""
+    Paths are made absolute here, so workers in any directory read the case and write to `out`.
+    setups: Setups the caller built of this case for some of the specs' variants; the runs of those
+    variants start from them here and in the pool's workers forked from this process (Linux's way
+    of starting them; where they are spawned, each builds its own), instead of building their own:
+    a Setup of the FPSO is 1.7 s of database, IRF and tanks."""
     from tqdm import tqdm
 
     case_path = str(Path(case_path).resolve())
     run_dir = Path(out).resolve() / "runs"
     run_dir.mkdir(parents=True, exist_ok=True)
     provs = {s: for_run(case_path, s) for s in specs}
+    _share(setups, specs, provs)
     found = {s: lookup(run_dir, s, provs[s]) for s in specs}
     results = {s: r for s, (r, _) in found.items()}
     todo = [s for s in specs if results[s] is None]
@@ -424,6 +452,7 @@ def run_sweep(case_path, specs, out, *, jobs=1, scheduler=None, progress=True, d
             for i, s in enumerate(todo):
                 collect(s, *_run_caught((i, (case_path, s, run_dir, provs[s])))[1:])
         else:
+            _free_modes_before_fork(todo, provs)
             _on_processes(jobs, todo, lambda s: (case_path, s, str(run_dir), provs[s]), collect)
     finally:
         bar.close()
