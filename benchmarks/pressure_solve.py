@@ -15,6 +15,13 @@ Variants:
   coarsest 12 x 9     the default: the V-cycle stops at 12 x 9 (at most 120 cells), solved by
                       banded Cholesky (the levels below cost more in overhead than they solve);
   coarsest 24 x 17    stopping one level higher: fewer iterations, but its factor costs more;
+  two-grid            the V-cycle's second level (48 x 34) solved exactly: the fewest iterations
+                      any cycle on these aggregates can give (a K-cycle, which iterates on the
+                      coarse levels, comes at best this close), at a cost no cycle would pay;
+  over-correction 2.0 the coarse corrections scaled by 2.0 instead of 1.9: measured, not taken
+                      (a few per cent fewer iterations; at 2 the two-grid correction no longer
+                      contracts every error, which CG on a preconditioner that must stay positive
+                      definite should not lean on);
   pressure kept       the default solver started from the last reduced pressure moved by
                       -(rho_new - rho_old) G.x in every cell (the pressure itself kept where
                       the advection changed a cell's density): measured, not taken (fewer
@@ -93,8 +100,9 @@ def solve_all(cu, cv, rhs, start, bx0, by0, bx, by, S, F2, E2, R2, rows, bxc, by
     return total
 
 
-VARIANTS = (("coarsest 3 x 3 (before)", 16, False), ("coarsest 12 x 9 (the default)", 120, False),
-            ("coarsest 24 x 17", 500, False), ("pressure kept (not taken)", 120, True))
+VARIANTS = (("coarsest 3 x 3 (before)", 16, False, 1.9), ("coarsest 12 x 9 (the default)", 120, False, 1.9),
+            ("coarsest 24 x 17", 500, False, 1.9), ("two-grid, 48 x 34 exact", 2000, False, 1.9),
+            ("over-correction 2.0 (not taken)", 120, False, 2.0), ("pressure kept (not taken)", 120, True, 1.9))
 
 
 def main(argv=None):
@@ -108,21 +116,22 @@ def main(argv=None):
           f"per solve against the first variant's in the same turn (median of the paired ratios)")
     for fill in (0.18, 0.37):
         cu, cv, rhs, last, kept, n = systems(fill)
-        solvers = {name: AggregationMultigrid(*CELLS, tol=TANK_TOL, coarsest=co) for name, co, _ in VARIANTS}
-        starts = {name: kept if shifted else last for name, _, shifted in VARIANTS}
-        cpu = {name: [] for name, _, _ in VARIANTS}
+        solvers = {name: AggregationMultigrid(*CELLS, tol=TANK_TOL, coarsest=co, over=over)
+                   for name, co, _, over in VARIANTS}
+        starts = {name: kept if shifted else last for name, _, shifted, _ in VARIANTS}
+        cpu = {name: [] for name, *_ in VARIANTS}
         iterations = {}
-        for name, _, _ in VARIANTS:            # compile, and count the iterations once
+        for name, *_ in VARIANTS:              # compile, and count the iterations once
             iterations[name] = solve_all(cu, cv, rhs, starts[name], *solvers[name].kernel_args()) / len(rhs)
         for turn in range(a.repeat):
             order = VARIANTS if turn % 2 == 0 else VARIANTS[::-1]
-            for name, _, _ in order:
+            for name, *_ in order:
                 c0 = time.process_time()
                 solve_all(cu, cv, rhs, starts[name], *solvers[name].kernel_args())
                 cpu[name].append((time.process_time() - c0) / len(rhs))
         base = np.array(cpu[VARIANTS[0][0]])
         print(f"{fill:.0%} fill ({n} sub-steps in the 20 s):")
-        for name, _, _ in VARIANTS:
+        for name, *_ in VARIANTS:
             shapes = solvers[name].shapes
             ratio = np.median(np.array(cpu[name]) / base) - 1
             print(f"  {name:32s} {iterations[name]:.3f} iterations a solve, least {1e6 * min(cpu[name]):6.1f} us "
