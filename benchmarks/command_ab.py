@@ -1,4 +1,5 @@
-"""Whole commands, as a user types them, in this checkout against another, taking turns: what a
+"""Whole commands, as a user types them but for `--quiet` and a new `--out` folder each time, in
+this checkout against another, taking turns: what a
 change does to a command's wall time (start-up, set-up and writing included) where the machine's
 speed moves by 10-25 % from one hour to the next and separate measurements cannot see a few per
 cent.
