@@ -1,6 +1,7 @@
 """The analysis half of benchmarks/settling.py: each rule applied to the stored long records at
-every time a run could have stopped (hybrid.timedomain.runs.run_regular checks after two windows and then
-every two windows more)."""
+every time a run could have stopped (hybrid.timedomain.runs.run_regular reads a record after two windows and
+then after every window: hybrid.analysis.settling.replay; records/settling_18pc*.txt were made when it
+read every second window)."""
 from __future__ import annotations
 
 import math
@@ -10,7 +11,7 @@ import h5py
 import numpy as np
 
 from hybrid.analysis.rao import harmonic_fit, responding, window_fits
-from hybrid.analysis.settling import read, stop_at
+from hybrid.analysis.settling import FIRST_READ_WINDOWS, READ_EVERY_WINDOWS, read, replay
 from hybrid.timedomain.recorded import recorded_time
 
 PERIODS = 5          # the case's fit_periods
@@ -87,15 +88,10 @@ def emulate_old(t, x, omega, a, cap=1500.0):
 def emulate_new(t, x, omega, a, limit, cap=1500.0):
     """Where hybrid.timedomain.runs.run_regular now stops (the answer within the tolerance, else its limit,
     later for a beating run whose beat needs it: hybrid.analysis.settling.stop_at) and its Reading:
-    (stop s, Reading)."""
-    step = 2 * PERIODS * 2 * math.pi / omega
-    ts = min(step, limit)
-    while True:
-        r = read(*at(t, x, ts), omega, a, PERIODS)
-        end = stop_at(r, limit, cap)
-        if r.done or ts >= end:
-            return ts, r
-        ts = min(ts + step, end)
+    (stop s, Reading), by the runs' own loop (hybrid.analysis.settling.replay)."""
+    window = PERIODS * 2 * math.pi / omega
+    return replay(t, x, omega, a, PERIODS, min(FIRST_READ_WINDOWS * window, limit), READ_EVERY_WINDOWS * window, limit,
+                  cap)
 
 
 def report(out, duration, cpu=None, limits=None):

@@ -89,7 +89,8 @@ def test_rao_time_domain_resumes_and_matches_frequency_domain(coarse_fpso, tmp_p
     w_orca, heads, rao_orca = read_orcaflex_raos(td_dir / "rao.yml")
     assert heads.tolist() == [90.0] and rao_orca.shape == (3, 1, 6)
     np.testing.assert_allclose(w_orca, td2[:, 0], rtol=1e-9)
-    np.testing.assert_allclose(np.degrees(np.abs(rao_orca[:, 0, 3])), td2[:, k], rtol=1e-8)
+    # to the CSV's 8 significant digits (its rounding is up to 5e-8 of a value)
+    np.testing.assert_allclose(np.degrees(np.abs(rao_orca[:, 0, 3])), td2[:, k], rtol=6e-8)
     np.testing.assert_allclose(np.degrees(np.angle(rao_orca[:, 0, 3])), td2[:, p], atol=1e-6)
 
 

@@ -90,3 +90,41 @@ def test_a_writer_added_to_a_simulation_records_every_step(ship_in_waves):
     # the recorded rate is the derivative of the recorded roll (central differences, 0.1 s steps)
     assert np.max(np.abs(np.gradient(roll, t)[5:-5] - v[5:-5])) < 0.02 * np.max(np.abs(v))
     assert rate.flushed["cpu_time_s"] > 0 and "time_tanks_s" in rate.flushed
+
+
+def test_a_regular_run_ends_at_the_first_reading_that_has_its_answer(coarse_fpso):
+    """Linear tanks at 18 %, 0.57 rad/s from rest: the record is read after the ramp and 20
+    periods (not yet within 1 %), then after every 5-period window; the run ends at the next
+    reading, one window later. The same run never judged done (tol 0) and carried two windows
+    past the first reading has the same rows to the bit up to that end (when a run is read does
+    not change it), and hybrid.analysis.settling.replay of that longer record ends where the run
+    ended, with the same reading; read every second window it would have gone a window longer.
+    Both answers are within the 1 % tolerance of the frequency domain's (measured 0.33 % off at
+    the end, 0.06 % a window later: the run stops once its answer is within the tolerance, not
+    as far inside it as a longer record would take it)."""
+    from hybrid.analysis import settling
+    from hybrid.model.setup import frequency_domain
+    from hybrid.timedomain.runs import duration_limits, run_regular
+
+    case, db = coarse_fpso
+    setup = Setup.build(case, fill=0.18, model="linear", db=db)
+    w, P = 0.57, case.simulation.fit_periods
+    T = 2 * math.pi / w
+    ramp, window = case.simulation.ramp_periods * T, P * T
+    first = ramp + max(20 * T, 150.0)
+    r = run_regular(setup, w)
+    assert r.settled and r.duration == pytest.approx(first + window, abs=0.1)
+    h = run_regular(setup, w, tol=0.0, max_duration=first + 2 * window + 1.0).history
+    n = len(r.history["time"])
+    assert np.array_equal(h["x"][:n], r.history["x"])
+    early = h["time"] <= first + 0.1
+    assert not settling.read(h["time"][early], h["x"][early], w, 1.0, P, since=ramp).done
+    limit, cap = duration_limits(setup, w)
+    end, reading = settling.replay(h["time"], h["x"], w, 1.0, P, first, window, limit, cap, since=ramp)
+    assert end == pytest.approx(r.duration, abs=1e-9) and reading.state == r.state
+    assert np.array_equal(reading.x, r.rao)
+    later, slow = settling.replay(h["time"], h["x"], w, 1.0, P, first, 2 * window, limit, cap, since=ramp)
+    assert later == pytest.approx(first + 2 * window, abs=0.1) and slow.done
+    fd = abs(frequency_domain(setup, [w])[0][3])
+    for x in (r.rao[3], slow.x[3]):
+        assert abs(abs(x) - fd) < 0.01 * fd, abs(abs(x) / fd - 1)

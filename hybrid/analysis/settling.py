@@ -25,6 +25,10 @@ at its last sample, and each window gives the forced harmonic (hybrid.analysis.r
             is given (negative: decaying), and the last window is the answer so far;
   short     with fewer than two windows after the ramp, or two or three that disagree.
 
+A run's record is read after FIRST_READ_WINDOWS windows and then after every further window
+(READ_EVERY_WINDOWS), and the run ends at the first reading that has its answer: reading every
+second window instead left a run that had its answer going on for up to a window more (on the
+90 runs of the three `hybrid rao` commands, 8 % of their CPU: benchmarks/reading_cadence.py).
 A beating run has its answer once its interval is within the tolerance; a growing run has none
 until it stops growing. The longest a run goes on (`max_duration_for`) follows from what it must
 resolve: eight windows (a trend or a mean over the later four), and for each free mode of the
@@ -54,6 +58,8 @@ STATES = ("settled", "beating", "growing", "short")
 MIN_TREND_WINDOWS = 4            # windows a trend or a mean is judged over, at least
 BEATS = 3                        # periods of the beat with the nearest free mode a run may take
 BEAT_TURNS = 2                   # turns of its own beat a beating run's later half is given to hold
+FIRST_READ_WINDOWS = 2           # windows after the ramp (or a periodic start) before a run is first read
+READ_EVERY_WINDOWS = 1           # and the windows between readings after that
 
 
 def tolerance(x, amplitude, rel=SETTLE_REL):
@@ -223,6 +229,33 @@ def stop_at(reading, limit, cap, ramp=0.0):
     """s: where a regular run whose record reads `reading` ends (see the module's text): its limit
     (max_duration_for), later for a beating run whose beat needs it, never after the cap."""
     return min(max(limit, ramp + reading.needs()), cap)
+
+
+def next_reading(reading, at, every, limit, cap, ramp=0.0):
+    """s: when a regular run read as `reading` at `at` s is read again (every `every` s, never past
+    stop_at's end), or None: it ends here (its answer within the tolerance, or at its end)."""
+    end = stop_at(reading, limit, cap, ramp)
+    if reading.done or at >= end:
+        return None
+    return min(at + every, end)
+
+
+def replay(t, x, omega, amplitude, periods, first, every, limit, cap, since=None, rel=SETTLE_REL):
+    """(s, Reading): where a regular run whose whole record is (t, x) would have ended under this
+    module's rule (its last sample's time), read first at `first` s and then as next_reading
+    says, and its reading there; each reading sees the record as the run held it then (up to the
+    first sample at or after the reading's time). For a record made under another reading rule,
+    it must reach that time."""
+    t = np.asarray(t, float)
+    tiny = 1e-6 * (t[1] - t[0])
+    at = first
+    while True:
+        k = min(int(np.searchsorted(t, at - tiny)), len(t) - 1)
+        r = read(t[:k + 1], x[:k + 1], omega, amplitude, periods, since, rel)
+        nxt = next_reading(r, at, every, limit, cap, 0.0 if since is None else since)
+        if nxt is None:
+            return float(t[k]), r
+        at = nxt
 
 
 def max_duration_for(omega, periods, modes, cap, ramp=0.0):

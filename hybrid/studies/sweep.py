@@ -105,9 +105,9 @@ class RunSpec(OfVariant):
     @property
     def solver_parts(self):
         """The parts of hybrid.studies.provenance.PART_VERSIONS its result depends on: the tanks' (OfVariant),
-        and the stop rule's limit only where no max_duration is given (a given one is where the run
-        ends, whatever its state)."""
-        return super().solver_parts + (("regular_stop",) if self.max_duration is None else ())
+        when its record is read (every regular run), and the stop rule's limit only where no
+        max_duration is given (a given one is where the run ends, whatever its state)."""
+        return super().solver_parts + ("regular_reading",) + (("regular_stop",) if self.max_duration is None else ())
 
     @property
     def key(self):

@@ -77,12 +77,13 @@ def run_regular(setup: Setup, omega, *, amplitude=None, heading_deg=90.0, path=N
               **({"run_key": key} if key else {})}
     rec = RunRecorder(path, tanks, inputs, frames=Frames.for_run(tanks, omega, frames) if frames else None)
     run = CoupledRun(setup.ship, tanks, wave, dt, memory=sim.memory, periodic=periodic, loads0=loads0)
+    window = sim.fit_periods * T
     if start == "rest":
         first = min(ramp + max(20 * T, 150.0), max_duration)
     else:                         # two windows: what must die out is the linear model's error alone
-        first = min(2 * sim.fit_periods * T, max_duration)
+        first = min(settling.FIRST_READ_WINDOWS * window, max_duration)
     answered = Answered(rec, omega, amplitude, sim.fit_periods, ramp=ramp, rel=tol, limit=limit,
-                        max_duration=max_duration, first=first, every=2 * sim.fit_periods * T)
+                        max_duration=max_duration, first=first, every=settling.READ_EVERY_WINDOWS * window)
     simulation = Simulation(run, stops=[answered], writers=[rec], progress=progress)
     simulation.run()
     h, reading = rec.arrays(), answered.reading

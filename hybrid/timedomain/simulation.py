@@ -53,10 +53,10 @@ class Answered:
         h = self.recorder.arrays()
         self.reading = settling.read(h["time"], h["x"], self.omega, self.amplitude, self.fit_periods, since=self.ramp,
                                      rel=self.rel)
-        end = settling.stop_at(self.reading, self.limit, self.max_duration, self.ramp)
-        if self.reading.done or self.next >= end:
+        nxt = settling.next_reading(self.reading, self.next, self.every, self.limit, self.max_duration, self.ramp)
+        if nxt is None:
             return self.reading.state
-        self.next = min(self.next + self.every, end)
+        self.next = nxt
         return None
 
 
