@@ -11,11 +11,13 @@ simulated seconds); each run that ends sooner now, with its state and roll befor
 CPU per filling before (each run's own) and now (its CPU pro rata of the simulated seconds, which
 is what it would have cost where its sub-steps per second stay as over its whole record).
 
-    python benchmarks/reading_cadence.py [--runs DIR ...]
+    python benchmarks/reading_cadence.py [--runs DIR ...] [--made DIR ...]
 
 DIR: run folders of `hybrid rao` (default results/fpso/rao_time_vof_fill{18,37,56}_h90/runs);
 only runs whose provenance predates today's rule (their solver version without "regular_reading")
 are replayed: a run read every window has no record past its end to replay the old rule on.
+--made: folders of the same runs made by today's rule (benchmarks/rao_cli.py after the change):
+each is compared with its replay (where it ended, its state, its answer to the bit).
 """
 from __future__ import annotations
 
@@ -27,6 +29,7 @@ from collections import defaultdict
 from pathlib import Path
 
 import h5py
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
 from record import commit, header  # noqa: E402
@@ -44,6 +47,7 @@ DEFAULT = [ROOT / "results" / "fpso" / f"rao_time_vof_fill{f}_h90" / "runs" for 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--runs", nargs="+", type=Path, default=DEFAULT)
+    p.add_argument("--made", nargs="*", type=Path, default=[])
     a = p.parse_args(argv)
     case = load_case(CASE)
     P = case.simulation.fit_periods
@@ -53,6 +57,13 @@ def main(argv=None):
     print(f"each run replayed from its record: read after {settling.FIRST_READ_WINDOWS} windows of {P} periods, then "
           f"after every second window (before) or every {settling.READ_EVERY_WINDOWS} (now); roll in deg/m")
     cpu = defaultdict(lambda: [0.0, 0.0, 0, 0])
+    made = {}
+    for folder in a.made:
+        for js in folder.glob("*.json"):
+            m = json.loads(js.read_text())
+            if "regular_reading" in m["provenance"]["solver"]:
+                made[(m["spec"]["fill"], round(m["omega_rad_s"], 6))] = m
+    checked = [0, 0]
     for folder in a.runs:
         for js in sorted(folder.glob("*.json")):
             d = json.loads(js.read_text())
@@ -76,6 +87,11 @@ def main(argv=None):
             c[2] += 1
             c[3] += same
             a0, a1 = (math.degrees(abs(r.x[3])) / d["amplitude_m"] for r in (r0, r1))
+            m = made.get((fill, round(w, 6)))
+            if m is not None:
+                x = (np.array(m["rao_real"]) + 1j * np.array(m["rao_imag"])) * d["amplitude_m"]
+                checked[0] += 1
+                checked[1] += abs(m["duration_s"] - t1) < 1e-6 and m["state"] == r1.state and np.array_equal(x, r1.x)
             if t1 < t0 or not same:
                 print(f"  {100 * fill:.0f} %, {w:.2f} rad/s: before {t0:6.1f} s {r0.state:8s} {a0:.4f}"
                       f" | now {t1:6.1f} s {r1.state:8s} {a1:.4f} ({100 * (a1 - a0) / a0:+.2f} %)"
@@ -88,6 +104,9 @@ def main(argv=None):
         total[1] += now
     if total[0]:
         print(f"all: CPU {total[0]:.0f} s before, {total[1]:.0f} s now ({100 * (total[1] - total[0]) / total[0]:+.1f} %)")
+    if a.made:
+        print(f"made by today's rule: {checked[0]} of the replayed runs found, {checked[1]} of them ended where, as and "
+              "with the answer (to the bit) their replay says")
 
 
 if __name__ == "__main__":
