@@ -135,7 +135,7 @@ def _bad(case, folder, db, edit):
 def test_a_bad_database_is_refused_in_one_line(native, tmp_path, edit, says):
     case, db, _, _ = native
     path = _bad(case, tmp_path, db, edit)
-    with pytest.raises(CaseError, match="") as e:
+    with pytest.raises(CaseError) as e:
         Setup.build(load_case(path), fill=0.18, model="linear", progress=False)
     line = str(e.value)
     assert says in line and "bad.nc" in line and "\n" not in line
