@@ -8,7 +8,10 @@ a run is applied to the record as it stood at every time a run could have stoppe
            with the record's free sloshing modes, its uncertainty from the fits' scatter, and the
            run's state: settled, beating about a stable mean, or still growing).
 
-    python benchmarks/settling.py [--jobs 2] [--duration 3000] [--out results/settling]
+    python benchmarks/settling.py [--jobs 2] [--duration 3000] [--out results/settling] [--omegas W ...]
+
+--omegas: other 18 % runs than the four (say 0.48 rad/s, the run the three rao commands spend
+the most on since the sixteenth session).
 
 The 3,000 s records are stored (OUT/*.h5) and reused; printed per run: the state each rule gives,
 where it stops (simulated s), the roll there (deg/m) and its distance from the 3,000 s answer, and
@@ -65,9 +68,10 @@ def main(argv=None):
     p.add_argument("--duration", type=float, default=3000.0)
     p.add_argument("--out", default=str(ROOT / "results" / "settling"))
     p.add_argument("--record-only", action="store_true", help="carry the runs, analyse nothing")
+    p.add_argument("--omegas", nargs="+", type=float, default=list(OMEGAS))
     a = p.parse_args(argv)
     Path(a.out).mkdir(parents=True, exist_ok=True)
-    todo = [(w, a.duration, a.out) for w in OMEGAS]
+    todo = [(w, a.duration, a.out) for w in a.omegas]
     with ProcessPoolExecutor(a.jobs) as ex:
         cpu = dict(ex.map(carry, todo))
     if a.record_only:
@@ -79,7 +83,7 @@ def main(argv=None):
     from hybrid.timedomain.runs import duration_limits
 
     setup = Setup.build(load_case(CASE), fill=FILL, model="vof", vof_cells=CELLS)
-    limits = {w: duration_limits(setup, w, 90.0, "periodic")[0] for w in OMEGAS}
+    limits = {w: duration_limits(setup, w, 90.0, "periodic")[0] for w in a.omegas}
     print("\n".join(header("python benchmarks/settling.py " + " ".join(argv if argv is not None else sys.argv[1:]),
                            f"the checkout at {commit()}", "printed by: benchmarks/settling.py")))
     print(f"18 %, 96 x 68, started on the frequency-domain solution; before: the window rule, at most 1,500 s; "
