@@ -102,6 +102,9 @@ def main(argv=None):
               f"before, {now:.0f} s now ({100 * (now - before) / before:+.1f} %)")
         total[0] += before
         total[1] += now
+    if not cpu:
+        print("no run made when a record was read every second window in " + ", ".join(map(str, a.runs))
+              + " (a run made by today's rule has no record past its end to replay the old rule on)")
     if total[0]:
         print(f"all: CPU {total[0]:.0f} s before, {total[1]:.0f} s now ({100 * (total[1] - total[0]) / total[0]:+.1f} %)")
     if a.made:
