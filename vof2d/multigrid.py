@@ -163,6 +163,20 @@ def _smooth(S, F2, E2, sweeps, first):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def _smooth_from_zero(S, F2, E2, sweeps):
+    """_smooth(S, F2, E2, sweeps, 0) from E2 = 0 without zeroing it: the first half-sweep's
+    neighbours are all zero, so it is e = f / diagonal (the same values; the halo and padding
+    are never written, so they are still zero)."""
+    n0, m = E2.shape[1] - 2, E2.shape[2] - 2
+    F, I, E = F2[0], S[4, 0], E2[0]
+    for i in range(1, n0 + 1):
+        for k in range(1, m + 1):
+            E[i, k] = F[i, k] * I[i, k]
+    _gs_colour(S[0, 1], S[1, 1], S[2, 1], S[3, 1], S[4, 1], F2[1], E2[1], E2[0], 1)
+    _smooth(S, F2, E2, sweeps - 1, 0)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def _coarse_numbering(n0, n1):
     """(number of cell (i, j), bandwidth): along the shorter side, so the band is min(n0, n1)."""
     if n1 <= n0:
@@ -294,8 +308,7 @@ def _vcycle(Ss, F2s, E2s, R2s, rows, Lb, n0c, n1c, xc, sweeps, over):
     L = len(E2s) - 1
     for lv in range(L):
         E2, F2 = E2s[lv], F2s[lv]
-        E2[:] = 0.0
-        _smooth(Ss[lv], F2, E2, sweeps, 0)
+        _smooth_from_zero(Ss[lv], F2, E2, sweeps)
         _restrict_residual(Ss[lv], F2, E2, R2s[lv], F2s[lv + 1])
     _coarse_solve(Lb, F2s[L], E2s[L], n0c, n1c, xc)
     for lv in range(L - 1, -1, -1):
@@ -334,23 +347,81 @@ def _dot(a, b):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _step(p, r, d, q, alpha):
-    """p += alpha d, r -= alpha q (the halos stay zero); returns r.r."""
-    pf, rf, df, qf = p.ravel(), r.ravel(), d.ravel(), q.ravel()
-    for k in range(pf.shape[0]):
-        pf[k] += alpha * df[k]
-        rf[k] -= alpha * qf[k]
+def _sum(a):
+    """The sum of a haloed array whose halo is zero, in _dot's order: _dot(a, ones) to the bit,
+    ones being 1 on the interior and 0 on the halo (a x 1 = a, a x 0 = 0 = the halo's a)."""
+    x = a.ravel()
+    n = x.shape[0]
+    m = n - n % 4
+    s0 = s1 = s2 = s3 = 0.0
+    for k in range(0, m, 4):
+        s0 += x[k]
+        s1 += x[k + 1]
+        s2 += x[k + 2]
+        s3 += x[k + 3]
+    for k in range(m, n):
+        s0 += x[k]
+    return (s0 + s1) + (s2 + s3)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _three_sums(z, r):
+    """(_sum(z), _dot(r, z), _sum(r)) in one pass, each in _dot's order (the same values)."""
+    x, y = z.ravel(), r.ravel()
+    n = x.shape[0]
+    m = n - n % 4
+    a0 = a1 = a2 = a3 = 0.0
+    b0 = b1 = b2 = b3 = 0.0
+    c0 = c1 = c2 = c3 = 0.0
+    for k in range(0, m, 4):
+        a0 += x[k]
+        a1 += x[k + 1]
+        a2 += x[k + 2]
+        a3 += x[k + 3]
+        b0 += y[k] * x[k]
+        b1 += y[k + 1] * x[k + 1]
+        b2 += y[k + 2] * x[k + 2]
+        b3 += y[k + 3] * x[k + 3]
+        c0 += y[k]
+        c1 += y[k + 1]
+        c2 += y[k + 2]
+        c3 += y[k + 3]
+    for k in range(m, n):
+        a0 += x[k]
+        b0 += y[k] * x[k]
+        c0 += y[k]
+    return (a0 + a1) + (a2 + a3), (b0 + b1) + (b2 + b3), (c0 + c1) + (c2 + c3)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _step(p, r, d, q, alpha, out):
+    """p += alpha d, r -= alpha q on the interior (the halos stay zero), the new r written to the
+    V-cycle's split storage `out` row by row while the row is at hand (_split's values);
+    returns r.r."""
+    n0, n1 = r.shape[0] - 2, r.shape[1] - 2
+    ev, od = (n1 + 1) // 2, n1 // 2
+    for i in range(1, n0 + 1):
+        pi, ri, di, qi = p[i], r[i], d[i], q[i]
+        for j in range(1, n1 + 1):
+            pi[j] += alpha * di[j]
+            ri[j] -= alpha * qi[j]
+        ce = (i - 1) % 2
+        e_out, o_out = out[ce, i], out[1 - ce, i]
+        for k in range(ev):
+            e_out[k + 1] = ri[2 * k + 1]
+        for k in range(od):
+            o_out[k + 1] = ri[2 * k + 2]
     return _dot(r, r)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _direction(z, r, d, rz_old, first, ones):
+def _direction(z, r, d, rz_old, first):
     """z -> z - mean(z) (the preconditioned residual kept at zero mean), then d = z + beta d with
-    beta = r.z / rz_old (d = z on the first pass); returns r.z. The halos stay zero (ones: 1 on
-    the interior, 0 on the halo, for the sums of z and r)."""
+    beta = r.z / rz_old (d = z on the first pass); returns r.z. The halos stay zero."""
     n0, n1 = z.shape[0] - 2, z.shape[1] - 2
-    mean = _dot(z, ones) / (n0 * n1)
-    rz = _dot(r, z) - mean * _dot(r, ones)
+    sz, szr, sr = _three_sums(z, r)
+    mean = sz / (n0 * n1)
+    rz = szr - mean * sr
     beta = 0.0 if first else rz / rz_old
     for i in range(1, n0 + 1):
         zi, di = z[i], d[i]
@@ -366,8 +437,6 @@ def _pcg(bx, by, Ss, F2s, E2s, R2s, rows, Lb, n0c, n1c, r, z, b, x0, tol, max_it
     for the residual and the preconditioned residual, haloed."""
     n = (r.shape[0] - 2) * (r.shape[1] - 2)
     xc = np.empty(n0c * n1c + min(n0c, n1c))
-    ones = np.zeros_like(r)
-    ones[1:-1, 1:-1] = 1.0
     bnorm = np.sqrt(_dot(b, b))
     p = x0.copy()
     if not np.isfinite(bnorm):         # a NaN or overflow upstream: fail at once
@@ -377,7 +446,9 @@ def _pcg(bx, by, Ss, F2s, E2s, R2s, rows, Lb, n0c, n1c, r, z, b, x0, tol, max_it
     q = np.zeros_like(b)
     d = np.zeros_like(b)
     _apply(bx, by, p, q)
-    r[:] = b - q
+    rf, bf, qf = r.ravel(), b.ravel(), q.ravel()
+    for k in range(rf.shape[0]):
+        rf[k] = bf[k] - qf[k]
     res = np.sqrt(_dot(r, r)) / bnorm
     # the start taken as it is only where it is exact to round-off (accept), not merely within tol:
     # a warm start's error below tol would then be carried from sub-step to sub-step uncorrected,
@@ -388,11 +459,11 @@ def _pcg(bx, by, Ss, F2s, E2s, R2s, rows, Lb, n0c, n1c, r, z, b, x0, tol, max_it
     _split(r, F2s[0])
     _vcycle(Ss, F2s, E2s, R2s, rows, Lb, n0c, n1c, xc, sweeps, over)
     _merge(E2s[0], z)
-    rz = _direction(z, r, d, 1.0, True, ones)
+    rz = _direction(z, r, d, 1.0, True)
     mark, since = 1.0, 0
     for it in range(1, max_iter + 1):
         alpha = rz / _apply(bx, by, d, q)
-        res = np.sqrt(_step(p, r, d, q, alpha)) / bnorm
+        res = np.sqrt(_step(p, r, d, q, alpha, F2s[0])) / bnorm
         if res < 0.5 * mark:
             mark, since = res, 0
         else:
@@ -400,10 +471,9 @@ def _pcg(bx, by, Ss, F2s, E2s, R2s, rows, Lb, n0c, n1c, r, z, b, x0, tol, max_it
         if res <= tol or (since >= 5 and res <= accept):
             _zero_mean(p, n)
             return p, it, res
-        _split(r, F2s[0])
         _vcycle(Ss, F2s, E2s, R2s, rows, Lb, n0c, n1c, xc, sweeps, over)
         _merge(E2s[0], z)
-        rz = _direction(z, r, d, rz, False, ones)
+        rz = _direction(z, r, d, rz, False)
     return p, -1, np.sqrt(_dot(r, r)) / bnorm
 
 

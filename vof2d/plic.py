@@ -103,55 +103,80 @@ def _extrapolated(c, i, j):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def _clamped(v):
+    return min(max(v, 0.0), 1.0)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _normal(s00, s01, s02, s10, s12, s20, s21, s22, dx, dy):
+    """The unit normal -grad c of a cell from its 3 x 3 neighbourhood s[a][b] (a along x, b along
+    y; the centre is not used): Youngs' gradient picks the direction, centred columns the slope."""
+    gx = ((s20 + 2.0 * s21 + s22) - (s00 + 2.0 * s01 + s02)) / (8.0 * dx)
+    gy = ((s02 + 2.0 * s12 + s22) - (s00 + 2.0 * s10 + s20)) / (8.0 * dy)
+    # centred columns (the CC half of Aulisa et al.'s mixed Youngs-centred scheme): in the
+    # direction Youngs says the surface faces, the slope from 3-cell column sums, which is
+    # exact for a straight line crossing the stencil
+    if abs(gy) >= abs(gx):
+        sy = 1.0 if gy < 0.0 else -1.0           # +1: liquid below
+        dh = ((s20 + s21 + s22) - (s00 + s01 + s02)) * dy / (2.0 * dx)
+        ax, ay = -dh, sy
+    else:
+        sx = 1.0 if gx < 0.0 else -1.0           # +1: liquid to the left
+        dh = ((s02 + s12 + s22) - (s00 + s10 + s20)) * dx / (2.0 * dy)
+        ax, ay = sx, -dh
+    norm = np.sqrt(ax * ax + ay * ay)
+    if norm < 1e-300:
+        return 0.0, 1.0
+    return ax / norm, ay / norm
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _cell_normal(c, i, j, dx, dy):
+    """_normal of cell (i, j) of c: inside, its neighbours clamped to [0, 1]; next to a wall,
+    the stencil linearly extrapolated beyond it (clamped), so a tilted surface meets the wall
+    with its own slope rather than a forced right angle."""
+    n0, n1 = c.shape
+    if 0 < i < n0 - 1 and 0 < j < n1 - 1:
+        a, b, e = c[i - 1], c[i], c[i + 1]
+        return _normal(_clamped(a[j - 1]), _clamped(a[j]), _clamped(a[j + 1]), _clamped(b[j - 1]),
+                       _clamped(b[j + 1]), _clamped(e[j - 1]), _clamped(e[j]), _clamped(e[j + 1]), dx, dy)
+    return _normal(_extrapolated(c, i - 1, j - 1), _extrapolated(c, i - 1, j), _extrapolated(c, i - 1, j + 1),
+                   _extrapolated(c, i, j - 1), _extrapolated(c, i, j + 1), _extrapolated(c, i + 1, j - 1),
+                   _extrapolated(c, i + 1, j), _extrapolated(c, i + 1, j + 1), dx, dy)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def youngs_normals(c, dx, dy, nxo, nyo):
     """n = -grad c by Youngs' 3x3 stencil (walls mirrored), normalised; 0 where c is flat."""
     n0, n1 = c.shape
-    s = np.empty((3, 3))            # one scratch block for all cells
     for i in range(n0):
         for j in range(n1):
             ci = c[i, j]
             if ci <= 0.0 or ci >= 1.0:
                 nxo[i, j] = 0.0
                 nyo[i, j] = 0.0
-                continue
-            # 3x3 neighbourhood; beyond a wall, linear extrapolation (clamped to [0, 1]), so a
-            # tilted surface meets the wall with its own slope rather than a forced right angle
-            for a in range(3):
-                for b in range(3):
-                    s[a, b] = _extrapolated(c, i + a - 1, j + b - 1)
-            gx = ((s[2, 0] + 2.0 * s[2, 1] + s[2, 2]) - (s[0, 0] + 2.0 * s[0, 1] + s[0, 2])) / (8.0 * dx)
-            gy = ((s[0, 2] + 2.0 * s[1, 2] + s[2, 2]) - (s[0, 0] + 2.0 * s[1, 0] + s[2, 0])) / (8.0 * dy)
-            # centred columns (the CC half of Aulisa et al.'s mixed Youngs-centred scheme): in the
-            # direction Youngs says the surface faces, the slope from 3-cell column sums, which is
-            # exact for a straight line crossing the stencil
-            if abs(gy) >= abs(gx):
-                sy = 1.0 if gy < 0.0 else -1.0           # +1: liquid below
-                dh = ((s[2, 0] + s[2, 1] + s[2, 2]) - (s[0, 0] + s[0, 1] + s[0, 2])) * dy / (2.0 * dx)
-                ax, ay = -dh, sy
             else:
-                sx = 1.0 if gx < 0.0 else -1.0           # +1: liquid to the left
-                dh = ((s[0, 2] + s[1, 2] + s[2, 2]) - (s[0, 0] + s[1, 0] + s[2, 0])) * dx / (2.0 * dy)
-                ax, ay = sx, -dh
-            norm = np.sqrt(ax * ax + ay * ay)
-            if norm < 1e-300:
-                nxo[i, j] = 0.0
-                nyo[i, j] = 1.0
-            else:
-                nxo[i, j] = ax / norm
-                nyo[i, j] = ay / norm
+                nxo[i, j], nyo[i, j] = _cell_normal(c, i, j, dx, dy)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def reconstruct(c, dx, dy, nxo, nyo, alpha):
-    """Normals and line constants (cell-local coordinates, origin at the lower-left corner)."""
-    youngs_normals(c, dx, dy, nxo, nyo)
+    """Normals and line constants (cell-local coordinates, origin at the lower-left corner); one
+    pass over the cells, full and empty ones zero."""
     n0, n1 = c.shape
     for i in range(n0):
+        ci, nx_i, ny_i, al_i = c[i], nxo[i], nyo[i], alpha[i]
         for j in range(n1):
-            if 0.0 < c[i, j] < 1.0:
-                alpha[i, j] = cell_alpha(nxo[i, j], nyo[i, j], c[i, j], dx, dy)
+            cij = ci[j]
+            if cij <= 0.0 or cij >= 1.0:
+                nx_i[j] = 0.0
+                ny_i[j] = 0.0
+                al_i[j] = 0.0
             else:
-                alpha[i, j] = 0.0
+                nx, ny = _cell_normal(c, i, j, dx, dy)
+                nx_i[j] = nx
+                ny_i[j] = ny
+                al_i[j] = cell_alpha(nx, ny, cij, dx, dy)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
