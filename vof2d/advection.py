@@ -30,10 +30,10 @@ def sweep_x(c, u, dt, dx, dy, cc, nx, ny, al, flux):
     """One x sweep. u: (n0 + 1, n1) face velocities; flux: (n0 + 1, n1) liquid area through each
     face over dt (m^2 per metre of span, + towards +x)."""
     n0, n1 = c.shape
-    for j in range(n1):
-        flux[0, j] = 0.0
-        flux[n0, j] = 0.0
-        for f in range(1, n0):
+    flux[0, :] = 0.0
+    flux[n0, :] = 0.0
+    for f in range(1, n0):                 # along the rows: unit stride (each face on its own)
+        for j in range(n1):
             uf = u[f, j]
             if uf > 0.0:
                 d = f - 1

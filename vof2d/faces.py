@@ -14,16 +14,27 @@ from numba import njit
 @njit(cache=True, nogil=True, error_model="numpy")
 def max_abs(u, v):
     """The largest |u| or |v| (m/s); NaN if any is NaN (the blow-up check reads it)."""
-    m = 0.0
-    nan = False
+    # four running maxima (a maximum does not depend on the order: the same value as one), so
+    # that the comparisons overlap; a NaN fails every comparison and is caught by its own sum
+    m0 = m1 = m2 = m3 = 0.0
+    nan = 0.0
     for a in (u, v):
-        for i in range(a.shape[0]):
-            for j in range(a.shape[1]):
-                x = abs(a[i, j])
-                if x > m:
-                    m = x
-                nan |= x != x
-    return np.nan if nan else m
+        x = a.ravel()
+        n = x.shape[0]
+        k4 = n - n % 4
+        for k in range(0, k4, 4):
+            a0, a1, a2, a3 = abs(x[k]), abs(x[k + 1]), abs(x[k + 2]), abs(x[k + 3])
+            m0 = a0 if a0 > m0 else m0
+            m1 = a1 if a1 > m1 else m1
+            m2 = a2 if a2 > m2 else m2
+            m3 = a3 if a3 > m3 else m3
+            nan += (a0 + a1) + (a2 + a3)
+        for k in range(k4, n):
+            a0 = abs(x[k])
+            m0 = a0 if a0 > m0 else m0
+            nan += a0
+    m = max(max(m0, m1), max(m2, m3))
+    return np.nan if nan != nan else m
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
