@@ -285,9 +285,12 @@ def _restrict_residual(S, F, E, R, fc):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _prolong(E, ec, row, over):
-    """e += over e_c of the cell's aggregate (split storage both): the coarse row in natural order
-    first (row: work array), then both colours of the two fine rows from it with unit stride."""
+    """e += over e_c of the cell's aggregate on colour 0's cells (split storage both): the coarse
+    row in natural order first (row: work array), then the colour's two fine rows from it with
+    unit stride. Colour 1's cells are left as they are: the post-smoothing's first half-sweep
+    (colour 1) sets them from colour 0's alone, whatever they held."""
     n0, m = E.shape[1] - 2, E.shape[2] - 2
+    E0 = E[0]
     for ic in range((n0 + 1) // 2):
         even, odd = ec[ic % 2, ic + 1], ec[1 - ic % 2, ic + 1]
         for jc in range(0, m, 2):
@@ -295,10 +298,8 @@ def _prolong(E, ec, row, over):
         for jc in range(1, m, 2):
             row[jc] = odd[jc // 2 + 1]
         for i in range(2 * ic + 1, min(2 * ic + 2, n0) + 1):
-            for c in range(2):
-                Ec = E[c]
-                for k in range(1, m + 1):
-                    Ec[i, k] += over * row[k - 1]
+            for k in range(1, m + 1):
+                E0[i, k] += over * row[k - 1]
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -313,7 +314,7 @@ def _vcycle(Ss, F2s, E2s, R2s, rows, Lb, n0c, n1c, xc, sweeps, over):
     _coarse_solve(Lb, F2s[L], E2s[L], n0c, n1c, xc)
     for lv in range(L - 1, -1, -1):
         _prolong(E2s[lv], E2s[lv + 1], rows[lv], over)
-        _smooth(Ss[lv], F2s[lv], E2s[lv], sweeps, 1)
+        _smooth(Ss[lv], F2s[lv], E2s[lv], sweeps, 1)      # colour 1 first: see _prolong
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
