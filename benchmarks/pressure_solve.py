@@ -68,7 +68,7 @@ class Recording(Tank):
             self.systems.append((self._cu.copy(), self._cv.copy(), self._rhs.copy(), self.p.copy(),
                                  self._rho_old.copy(), self.density().copy(), gx, gy))
         p = mg.solve(self._cu, self._cv, self._rhs, self.p)
-        substep.finish(self._us, self._vs, p, self._ru, self._rv, h, self.dx, self.dy, self.u, self.v)
+        substep.finish(self._us, self._vs, p, self._cu, self._cv, h, self.dx, self.dy, self.u, self.v)
         vof.normals_at = vof.steps
         self.p = p
 

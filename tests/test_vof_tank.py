@@ -454,7 +454,7 @@ def test_the_fused_step_is_its_stages_called_one_by_one():
         substep.predict(*self._stage_args(h, motion, gx, gy))
         vof.advected()
         p = mg.solve(self._cu, self._cv, self._rhs, self.p)
-        substep.finish(self._us, self._vs, p, self._ru, self._rv, h, self.dx, self.dy, self.u, self.v)
+        substep.finish(self._us, self._vs, p, self._cu, self._cv, h, self.dx, self.dy, self.u, self.v)
         vof.normals_at = vof.steps
         self.p = p
 

@@ -44,10 +44,10 @@ def sweep_x(c, u, dt, dx, dy, cc, nx, ny, al, flux):
                 flux[f, j] = -_donor_area(c[f, j], nx[f, j], ny[f, j], al[f, j], 0.0, 0.0, w, dy)
             else:
                 flux[f, j] = 0.0
-    inv = 1.0 / (dx * dy)
+    inv, rate = 1.0 / (dx * dy), dt / dx
     for i in range(n0):
         for j in range(n1):
-            c[i, j] += -(flux[i + 1, j] - flux[i, j]) * inv + cc[i, j] * dt * (u[i + 1, j] - u[i, j]) / dx
+            c[i, j] += -(flux[i + 1, j] - flux[i, j]) * inv + cc[i, j] * (u[i + 1, j] - u[i, j]) * rate
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -68,10 +68,10 @@ def sweep_y(c, v, dt, dx, dy, cc, nx, ny, al, flux):
                 flux[i, f] = -_donor_area(c[i, f], nx[i, f], ny[i, f], al[i, f], 0.0, 0.0, dx, h)
             else:
                 flux[i, f] = 0.0
-    inv = 1.0 / (dx * dy)
+    inv, rate = 1.0 / (dx * dy), dt / dy
     for i in range(n0):
         for j in range(n1):
-            c[i, j] += -(flux[i, j + 1] - flux[i, j]) * inv + cc[i, j] * dt * (v[i, j + 1] - v[i, j]) / dy
+            c[i, j] += -(flux[i, j + 1] - flux[i, j]) * inv + cc[i, j] * (v[i, j + 1] - v[i, j]) * rate
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

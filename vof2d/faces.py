@@ -92,21 +92,27 @@ def pressure_system(us, vs, ru, rv, h, dx, dy, bu, bv, rhs):
     for i in range(n0):
         for g in range(1, n1):
             bv[i, g - 1] = 1.0 / (rv[i, g] * dy * dy)
+    # multiplications by the spacings' and the step's reciprocals: a division costs several
+    # multiplications' time, and the sub-step's loops are bound by them
+    idx, idy, ih = 1.0 / dx, 1.0 / dy, 1.0 / h
     for i in range(n0):
         for j in range(n1):
-            rhs[i, j] = ((us[i + 1, j] - us[i, j]) / dx + (vs[i, j + 1] - vs[i, j]) / dy) / h
+            rhs[i, j] = ((us[i + 1, j] - us[i, j]) * idx + (vs[i, j + 1] - vs[i, j]) * idy) * ih
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def correct(us, vs, p, ru, rv, h, dx, dy, u, v):
-    """u = u* - h grad(p) / rho at the interior faces; the walls stay impermeable."""
+def correct(us, vs, p, bu, bv, h, dx, dy, u, v):
+    """u = u* - h grad(p) / rho at the interior faces, by the pressure system's own coefficients
+    bu, bv = 1 / (rho h^2) (pressure_system: the same 1 / rho, and no division); the walls stay
+    impermeable."""
     n0, n1 = p.shape
+    hx, hy = h * dx, h * dy
     for f in range(1, n0):
         for j in range(n1):
-            u[f, j] = us[f, j] - h * (p[f, j] - p[f - 1, j]) / (dx * ru[f, j])
+            u[f, j] = us[f, j] - hx * (p[f, j] - p[f - 1, j]) * bu[f - 1, j]
     for i in range(n0):
         for g in range(1, n1):
-            v[i, g] = vs[i, g] - h * (p[i, g] - p[i, g - 1]) / (dy * rv[i, g])
+            v[i, g] = vs[i, g] - hy * (p[i, g] - p[i, g - 1]) * bv[i, g - 1]
     _impermeable(u, v)
 
 

@@ -137,10 +137,11 @@ def viscous_forces(u, v, mu_c, dx, dy, fu, fv, slip):
     n0, n1 = mu_c.shape
     # shear stress at the cell corners (f, g), f in 0..n0, g in 0..n1, each once
     txy = np.empty((n0 + 1, n1 + 1))
+    idx, idy = 1.0 / dx, 1.0 / dy       # multiplications: the loops are bound by divisions
     for f in range(1, n0):              # interior corners: _txy without its wall branches
         for g in range(1, n1):
-            dudy = (u[f, g] - u[f, g - 1]) / dy
-            dvdx = (v[f, g] - v[f - 1, g]) / dx
+            dudy = (u[f, g] - u[f, g - 1]) * idy
+            dvdx = (v[f, g] - v[f - 1, g]) * idx
             txy[f, g] = 0.25 * (mu_c[f - 1, g - 1] + mu_c[f, g - 1] + mu_c[f - 1, g] + mu_c[f, g]) * (dudy + dvdx)
     for f in range(n0 + 1):
         for g in (0, n1):
@@ -150,14 +151,14 @@ def viscous_forces(u, v, mu_c, dx, dy, fu, fv, slip):
             txy[f, g] = _txy(u, v, mu_c, f, g, dx, dy, slip)
     for f in range(1, n0):
         for j in range(n1):
-            txx_r = 2.0 * mu_c[f, j] * (u[f + 1, j] - u[f, j]) / dx
-            txx_l = 2.0 * mu_c[f - 1, j] * (u[f, j] - u[f - 1, j]) / dx
-            fu[f, j] = (txx_r - txx_l) / dx + (txy[f, j + 1] - txy[f, j]) / dy
+            txx_r = 2.0 * mu_c[f, j] * (u[f + 1, j] - u[f, j]) * idx
+            txx_l = 2.0 * mu_c[f - 1, j] * (u[f, j] - u[f - 1, j]) * idx
+            fu[f, j] = (txx_r - txx_l) * idx + (txy[f, j + 1] - txy[f, j]) * idy
     for i in range(n0):
         for g in range(1, n1):
-            tyy_t = 2.0 * mu_c[i, g] * (v[i, g + 1] - v[i, g]) / dy
-            tyy_b = 2.0 * mu_c[i, g - 1] * (v[i, g] - v[i, g - 1]) / dy
-            fv[i, g] = (tyy_t - tyy_b) / dy + (txy[i + 1, g] - txy[i, g]) / dx
+            tyy_t = 2.0 * mu_c[i, g] * (v[i, g + 1] - v[i, g]) * idy
+            tyy_b = 2.0 * mu_c[i, g - 1] * (v[i, g] - v[i, g - 1]) * idy
+            fv[i, g] = (tyy_t - tyy_b) * idy + (txy[i + 1, g] - txy[i, g]) * idx
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")     # a call per corner with three arrays cost 2.6x the loop

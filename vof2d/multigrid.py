@@ -250,37 +250,37 @@ def _coarse_solve(Ub, fc, ec, n0, n1, x):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _residual(S, F, E, R):
-    """R = f - A e in the split storage, each colour's rows with unit stride (as _gs_colour)."""
+def _residual_colour(S, F, E, R, c):
+    """R[c] = f - A e on colour c's cells in the split storage, rows with unit stride (as
+    _gs_colour)."""
     n0, m = E.shape[1] - 2, E.shape[2] - 2
-    for c in range(2):
-        L, Rt, D, U, Fc, Ec, O, Rc = S[0, c], S[1, c], S[2, c], S[3, c], F[c], E[c], E[1 - c], R[c]
-        for i in range(1, n0 + 1):
-            lo = _k_lower(i, c)
-            for k in range(1, m + 1):
-                e = Ec[i, k]
-                Rc[i, k] = Fc[i, k] - (L[i, k] * (e - O[i - 1, k]) + Rt[i, k] * (e - O[i + 1, k])
-                                       + D[i, k] * (e - O[i, k + lo]) + U[i, k] * (e - O[i, k + lo + 1]))
+    L, Rt, D, U, Fc, Ec, O, Rc = S[0, c], S[1, c], S[2, c], S[3, c], F[c], E[c], E[1 - c], R[c]
+    for i in range(1, n0 + 1):
+        lo = _k_lower(i, c)
+        for k in range(1, m + 1):
+            e = Ec[i, k]
+            Rc[i, k] = Fc[i, k] - (L[i, k] * (e - O[i - 1, k]) + Rt[i, k] * (e - O[i + 1, k])
+                                   + D[i, k] * (e - O[i, k + lo]) + U[i, k] * (e - O[i, k + lo + 1]))
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _restrict_residual(S, F, E, R, fc):
     """The residual f - A e of every cell summed into its 2 x 2 aggregate's entry of the coarse
-    right-hand side fc (split storage both; fc's halo and padding are left zero). The two cells
-    (i, 2 jc) and (i, 2 jc + 1) of a row sit at the same place jc + 1 of the two colours' rows,
-    so an aggregate's four residuals are R[0] and R[1] at (i1, jc + 1) and (i2, jc + 1): a unit-
-    stride pass (2x faster than scattering cell by cell; the sums in the same order, so the same
-    float32 values)."""
-    _residual(S, F, E, R)
+    right-hand side fc (split storage both; fc's halo and padding are left zero), after a
+    pre-smoothing that ended on colour 1: that half-sweep solved colour 1's equations, so their
+    residual is zero (to round-off) and only colour 0's is formed, half the work. An aggregate's
+    two colour-0 cells, (i, 2 jc) and (i + 1, 2 jc + 1) or their mirror, sit at the same place
+    jc + 1 of the colour's rows i1 and i2: a unit-stride pass."""
+    _residual_colour(S, F, E, R, 0)
     m0, mc = fc.shape[1] - 2, R.shape[2] - 2           # coarse rows; aggregates along a row
-    R0, R1 = R[0], R[1]
+    R0 = R[0]
     for ic in range(m0):
         i1, i2 = 2 * ic + 1, 2 * ic + 2                # 1-based fine rows (i2 may be the zero halo)
         even, odd = fc[ic % 2, ic + 1], fc[1 - ic % 2, ic + 1]
         for jc in range(0, mc, 2):
-            even[jc // 2 + 1] = ((R0[i1, jc + 1] + R0[i2, jc + 1]) + R1[i1, jc + 1]) + R1[i2, jc + 1]
+            even[jc // 2 + 1] = R0[i1, jc + 1] + R0[i2, jc + 1]
         for jc in range(1, mc, 2):
-            odd[jc // 2 + 1] = ((R0[i1, jc + 1] + R0[i2, jc + 1]) + R1[i1, jc + 1]) + R1[i2, jc + 1]
+            odd[jc // 2 + 1] = R0[i1, jc + 1] + R0[i2, jc + 1]
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

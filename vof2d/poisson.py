@@ -43,15 +43,16 @@ def close_divergence(u, v, dx, dy):
     solve's residual (TANK_TOL relative), and it lets the VOF split conserve volume to round-off
     without iterating the solve to its round-off floor."""
     n0, n1 = v.shape[0], u.shape[1]
+    idx, idy = 1.0 / dx, 1.0 / dy          # the divergence as vof2d.faces.pressure_system forms it
     # row by row across the columns: each column's carry depends on the face below it, so the
-    # columns' chains (a division each) are interleaved instead of run one after the other
+    # columns' chains are interleaved instead of run one after the other
     for j in range(n1 - 1):
         for i in range(n0):
-            d = (u[i + 1, j] - u[i, j]) / dx + (v[i, j + 1] - v[i, j]) / dy
+            d = (u[i + 1, j] - u[i, j]) * idx + (v[i, j + 1] - v[i, j]) * idy
             v[i, j + 1] -= d * dy
     j = n1 - 1
     for i in range(n0 - 1):
-        d = (u[i + 1, j] - u[i, j]) / dx + (v[i, j + 1] - v[i, j]) / dy
+        d = (u[i + 1, j] - u[i, j]) * idx + (v[i, j + 1] - v[i, j]) * idy
         u[i + 1, j] -= d * dx
 
 

@@ -52,10 +52,11 @@ def predict(c, cc, nx, ny, al, flux_x, flux_y, x_first, fresh, u, v, rho_old, mu
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def finish(us, vs, p, ru, rv, h, dx, dy, u, v):
-    """The projection's end: p's mean removed (in place), u and v corrected, divergence closed."""
+def finish(us, vs, p, cu, cv, h, dx, dy, u, v):
+    """The projection's end: p's mean removed (in place), u and v corrected (cu, cv: the pressure
+    system's face coefficients), divergence closed."""
     p -= mean(p)
-    correct(us, vs, p, ru, rv, h, dx, dy, u, v)
+    correct(us, vs, p, cu, cv, h, dx, dy, u, v)
     close_divergence(u, v, dx, dy)
 
 
@@ -71,5 +72,5 @@ def substep_multigrid(c, cc, nx, ny, al, flux_x, flux_y, x_first, fresh, u, v, r
     p, it, res = mg_solve(cu, cv, rhs, guess, bx0, by0, bx, by, S, F2, E2, R2, rows, bxc, byc, n1c, r, z, b, xg, tol,
                           max_iter, sweeps, over, accept)
     if it >= 0:
-        finish(us, vs, p, ru, rv, h, dx, dy, u, v)
+        finish(us, vs, p, cu, cv, h, dx, dy, u, v)
     return p, it, res

@@ -254,7 +254,7 @@ class Tank:
         else:
             predict(*self._stage_args(h, motion, gx, gy))
             vof.advected()
-            self._solve(self._us, self._vs, self._ru, self._rv, h)
+            self._solve(self._us, self._vs, h)
         vof.normals_at = vof.steps               # predict ended on the new c's normals
 
     def _project(self, us, vs, ru, rv, h):
@@ -264,16 +264,16 @@ class Tank:
         to round-off (what the VOF advection needs to conserve volume exactly). For the starts
         (impulsive_start, start_flow); a sub-step projects inside vof2d.substep."""
         pressure_system(us, vs, ru, rv, h, self.dx, self.dy, self._cu, self._cv, self._rhs)
-        self._solve(us, vs, ru, rv, h)
+        self._solve(us, vs, h)
 
-    def _solve(self, us, vs, ru, rv, h):
+    def _solve(self, us, vs, h):
         """The pressure of the system in _cu, _cv, _rhs from the last one, and the velocity it
         corrects (vof2d.substep.finish)."""
         # pin the constant mode in the emptiest cell k (the direct solves): k then takes the
         # round-off of the whole system in its divergence, and its indicator c_c is 0 in the VOF
         # split, so that round-off moves no liquid
         p = self._poisson.solve(self._cu, self._cv, self._rhs, int(np.argmin(self.vof.c)), self.p)
-        finish(us, vs, p, ru, rv, h, self.dx, self.dy, self.u, self.v)
+        finish(us, vs, p, self._cu, self._cv, h, self.dx, self.dy, self.u, self.v)
         self.p = p
 
     def advance(self, dt, motion: TankMotion, motion_end: TankMotion | None = None) -> Loads:

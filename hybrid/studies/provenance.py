@@ -27,9 +27,12 @@ PART_VERSIONS = {
     "regular_stop": "2",        # 2: a regular run still growing at its limit ends there (hybrid.analysis.settling.stop_at)
     "regular_reading": "1",     # 1: a regular run's record read after every window, not every second one
                                 #    (hybrid.analysis.settling.READ_EVERY_WINDOWS): it ends up to a window sooner
-    "vof": "3",                 # 2: the VOF pressure solve's coarsest level 12 x 9 by banded Cholesky, and a warm
+    "vof": "4",                 # 2: the VOF pressure solve's coarsest level 12 x 9 by banded Cholesky, and a warm
                                 #    start iterated at least once (vof2d.multigrid): the answers move within its tolerance;
-                                # 3: CG's dot products in four partial sums (the answers move at round-off)
+                                # 3: CG's dot products in four partial sums (the answers move at round-off);
+                                # 4: the V-cycle restricts colour 0's residual only (colour 1's is zero after its
+                                #    pre-smoothing), the correction by the pressure system's coefficients, the
+                                #    spacings' reciprocals multiplied (the answers move at round-off)
 }
 
 
