@@ -32,7 +32,8 @@ PART_VERSIONS = {
                                 # 3: CG's dot products in four partial sums (the answers move at round-off);
                                 # 4: the V-cycle restricts colour 0's residual only (colour 1's is zero after its
                                 #    pre-smoothing), the correction by the pressure system's coefficients, the
-                                #    spacings' reciprocals multiplied (the answers move at round-off)
+                                #    spacings' reciprocals multiplied: round-off in each, which the flow carries to
+                                #    1-3e-4 of the forced roll's loads and 0.04 % of a peak in the rao curves
 }
 
 
