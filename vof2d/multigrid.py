@@ -348,26 +348,10 @@ def _dot(a, b):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _sum(a):
-    """The sum of a haloed array whose halo is zero, in _dot's order: _dot(a, ones) to the bit,
-    ones being 1 on the interior and 0 on the halo (a x 1 = a, a x 0 = 0 = the halo's a)."""
-    x = a.ravel()
-    n = x.shape[0]
-    m = n - n % 4
-    s0 = s1 = s2 = s3 = 0.0
-    for k in range(0, m, 4):
-        s0 += x[k]
-        s1 += x[k + 1]
-        s2 += x[k + 2]
-        s3 += x[k + 3]
-    for k in range(m, n):
-        s0 += x[k]
-    return (s0 + s1) + (s2 + s3)
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
 def _three_sums(z, r):
-    """(_sum(z), _dot(r, z), _sum(r)) in one pass, each in _dot's order (the same values)."""
+    """(sum z, r.z, sum r) over haloed arrays whose halos are zero, in one pass, each in _dot's
+    order: _dot(z, ones), _dot(r, z) and _dot(r, ones) to the bit, ones being 1 on the interior
+    and 0 on the halo (a x 1 = a, a x 0 = 0 = the halo's a)."""
     x, y = z.ravel(), r.ravel()
     n = x.shape[0]
     m = n - n % 4
