@@ -13,7 +13,8 @@ a run is applied to the record as it stood at every time a run could have stoppe
 --omegas: other 18 % runs than the four (say 0.48 rad/s, the run the three rao commands spend
 the most on since the sixteenth session).
 
-The 3,000 s records are stored (OUT/*.h5) and reused; printed per run: the state each rule gives,
+The 3,000 s records are stored (OUT/*.h5) and reused while the VOF solver's version they were
+made by is this checkout's (hybrid.studies.provenance: PART_VERSIONS["vof"]); printed per run: the state each rule gives,
 where it stops (simulated s), the roll there (deg/m) and its distance from the 3,000 s answer, and
 the CPU the run took to get there (the CPU of the full record pro rata).
 """
@@ -46,19 +47,23 @@ def carry(args):
     omega, duration, out = args
     from hybrid.input.case import load_case
     from hybrid.model.setup import Setup
+    from hybrid.studies.provenance import version_of
     from hybrid.timedomain.runs import run_regular
 
     path = record_path(out, omega, duration)
+    solver = version_of(("vof",))                 # a run without a stopping rule: the VOF solver's alone
     if path.exists():
         with h5py.File(path, "r") as f:
-            if f.attrs.get("complete", False):
+            if f.attrs.get("complete", False) and f.attrs.get("solver") == solver:
                 return omega, float(f.attrs.get("cpu_s", math.nan))
+        path.unlink()                             # another solver's record, or unfinished: made again
     setup = Setup.build(load_case(CASE), fill=FILL, model="vof", vof_cells=CELLS)
     t0 = time.process_time()
     run_regular(setup, omega, path=path, tol=0.0, max_duration=duration, start="periodic")
     cpu = time.process_time() - t0
     with h5py.File(path, "a") as f:
         f.attrs["cpu_s"] = cpu
+        f.attrs["solver"] = solver
     return omega, cpu
 
 
