@@ -500,6 +500,9 @@ class AggregationMultigrid:
         # error per step is of this order); accept: what is still taken when round-off stalls CG
         # first (1e-13 to 4e-13 with water and air), and how close a start must be to be taken
         # without an iteration; coarsest: the most cells of the level solved directly
+        if int(sweeps) != sweeps or sweeps < 1:
+            # the restriction takes colour 0's residual alone, which holds after a sweep ends on colour 1
+            raise ValueError(f"sweeps must be a whole number >= 1 (got {sweeps})")
         self.tol, self.max_iter, self.accept, self.sweeps, self.over = tol, max_iter, accept, sweeps, over
         shapes = [(n0, n1)]
         while shapes[-1][0] * shapes[-1][1] > coarsest and min(shapes[-1]) > 1:
