@@ -51,6 +51,16 @@ def _coarsen(bx, by, cx, cy):
             cy[i // 2, j // 2] += by[i, j]
 
 
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _split_row(row, e_out, o_out, ev, od):
+    """One haloed row's cells at even j to e_out, at odd j to o_out (ev and od of them), each from
+    position 1."""
+    for k in range(ev):
+        e_out[k + 1] = row[2 * k + 1]
+    for k in range(od):
+        o_out[k + 1] = row[2 * k + 2]
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def _split(a, out):
     """Cell array a, haloed (n0 + 2, n1 + 2) -> out (2, n0 + 2, ceil(n1 / 2) + 2): cell (i, j) of
@@ -59,11 +69,7 @@ def _split(a, out):
     ev, od = (n1 + 1) // 2, n1 // 2            # cells at even and at odd j in a row
     for i in range(n0):
         ce = i % 2                             # the colour of the even j in row i
-        row, e_out, o_out = a[i + 1], out[ce, i + 1], out[1 - ce, i + 1]
-        for k in range(ev):
-            e_out[k + 1] = row[2 * k + 1]
-        for k in range(od):
-            o_out[k + 1] = row[2 * k + 2]
+        _split_row(a[i + 1], out[ce, i + 1], out[1 - ce, i + 1], ev, od)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -250,11 +256,11 @@ def _coarse_solve(Ub, fc, ec, n0, n1, x):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _residual_colour(S, F, E, R, c):
-    """R[c] = f - A e on colour c's cells in the split storage, rows with unit stride (as
-    _gs_colour)."""
+def _residual_colour(S, F, E, c, Rc):
+    """Rc = f - A e on colour c's cells (Rc shaped as one colour of the split storage), rows with
+    unit stride (as _gs_colour)."""
     n0, m = E.shape[1] - 2, E.shape[2] - 2
-    L, Rt, D, U, Fc, Ec, O, Rc = S[0, c], S[1, c], S[2, c], S[3, c], F[c], E[c], E[1 - c], R[c]
+    L, Rt, D, U, Fc, Ec, O = S[0, c], S[1, c], S[2, c], S[3, c], F[c], E[c], E[1 - c]
     for i in range(1, n0 + 1):
         lo = _k_lower(i, c)
         for k in range(1, m + 1):
@@ -271,16 +277,15 @@ def _restrict_residual(S, F, E, R, fc):
     residual is zero (to round-off) and only colour 0's is formed, half the work. An aggregate's
     two colour-0 cells, (i, 2 jc) and (i + 1, 2 jc + 1) or their mirror, sit at the same place
     jc + 1 of the colour's rows i1 and i2: a unit-stride pass."""
-    _residual_colour(S, F, E, R, 0)
-    m0, mc = fc.shape[1] - 2, R.shape[2] - 2           # coarse rows; aggregates along a row
-    R0 = R[0]
+    _residual_colour(S, F, E, 0, R)                    # R: one colour's storage
+    m0, mc = fc.shape[1] - 2, R.shape[1] - 2           # coarse rows; aggregates along a row
     for ic in range(m0):
         i1, i2 = 2 * ic + 1, 2 * ic + 2                # 1-based fine rows (i2 may be the zero halo)
         even, odd = fc[ic % 2, ic + 1], fc[1 - ic % 2, ic + 1]
         for jc in range(0, mc, 2):
-            even[jc // 2 + 1] = R0[i1, jc + 1] + R0[i2, jc + 1]
+            even[jc // 2 + 1] = R[i1, jc + 1] + R[i2, jc + 1]
         for jc in range(1, mc, 2):
-            odd[jc // 2 + 1] = R0[i1, jc + 1] + R0[i2, jc + 1]
+            odd[jc // 2 + 1] = R[i1, jc + 1] + R[i2, jc + 1]
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -391,11 +396,7 @@ def _step(p, r, d, q, alpha, out):
             pi[j] += alpha * di[j]
             ri[j] -= alpha * qi[j]
         ce = (i - 1) % 2
-        e_out, o_out = out[ce, i], out[1 - ce, i]
-        for k in range(ev):
-            e_out[k + 1] = ri[2 * k + 1]
-        for k in range(od):
-            o_out[k + 1] = ri[2 * k + 2]
+        _split_row(ri, out[ce, i], out[1 - ce, i], ev, od)
     return _dot(r, r)
 
 
@@ -482,7 +483,7 @@ def _levels(shapes):
         S.append(np.zeros((5, 2, a + 2, m + 2), dtype=np.float32))
         F2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
         E2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
-        R2.append(np.zeros((2, a + 2, m + 2), dtype=np.float32))
+        R2.append(np.zeros((a + 2, m + 2), dtype=np.float32))        # colour 0's residual alone
         rows.append(np.zeros(m + 2, dtype=np.float32))
     return bx, by, S, F2, E2, R2, rows, bx[0], by[0], bx[-1], by[-1]
 

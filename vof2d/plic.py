@@ -146,20 +146,6 @@ def _cell_normal(c, i, j, dx, dy):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def youngs_normals(c, dx, dy, nxo, nyo):
-    """n = -grad c by Youngs' 3x3 stencil (walls mirrored), normalised; 0 where c is flat."""
-    n0, n1 = c.shape
-    for i in range(n0):
-        for j in range(n1):
-            ci = c[i, j]
-            if ci <= 0.0 or ci >= 1.0:
-                nxo[i, j] = 0.0
-                nyo[i, j] = 0.0
-            else:
-                nxo[i, j], nyo[i, j] = _cell_normal(c, i, j, dx, dy)
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
 def reconstruct(c, dx, dy, nxo, nyo, alpha):
     """Normals and line constants (cell-local coordinates, origin at the lower-left corner); one
     pass over the cells, full and empty ones zero."""
